@@ -1,0 +1,50 @@
+# Power Crust toolkit (Amenta, Choi, Kolluri 2001).
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.16)
+# C is declared because PCL's config loads VTK, whose config needs MPI's C target.
+project(PowerCrust VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(POWERCRUST_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(POWERCRUST_BUILD_BENCH "Build the benchmarks" ON)
+option(POWERCRUST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(POWERCRUST_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(OpenMesh REQUIRED CONFIG)
+find_package(PCL 1.10 REQUIRED COMPONENTS common io search kdtree features filters registration surface)
+find_package(CLI11 QUIET CONFIG)
+
+add_subdirectory(modules/core)
+add_subdirectory(modules/mesh)
+add_subdirectory(modules/pcl)
+add_subdirectory(apps)
+
+if(POWERCRUST_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(POWERCRUST_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(cmake/install.cmake)

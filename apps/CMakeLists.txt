@@ -1,0 +1,2 @@
+add_subdirectory(powercrust)
+add_subdirectory(scan2solid)

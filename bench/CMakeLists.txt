@@ -1,0 +1,1 @@
+# Benchmarks: see bench/README.md (issue 7 adds the floor comparison).

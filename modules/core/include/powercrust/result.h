@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "powercrust/polygons.h"
+
+namespace powercrust {
+
+using Point = Eigen::Vector3d;
+using Index = std::uint32_t;
+
+enum class PoleLabel : std::uint8_t { Unlabeled = 0, Inner = 1, Outer = 2 };
+
+// A pole: the centre of a polar ball (§3.2) with the ball's radius.
+struct Pole {
+  Point center;
+  double radius = 0;
+  PoleLabel label = PoleLabel::Unlabeled;
+  // The weighting hid this ball: it has no cell in the power diagram. It is
+  // still labeled (through its samples) but bounds no crust face.
+  bool hidden = false;
+};
+
+// The power crust (§3.3): the power-diagram faces between inner and outer
+// cells. Every vertex is a power-diagram vertex; faces are convex polygons
+// oriented counter-clockwise seen from outside (normals point outward).
+struct Crust {
+  std::vector<Point> vertices;
+  Polygons faces;
+  std::vector<Index> inner_pole;  // per face: the pole of the inner cell
+  std::vector<Index> outer_pole;  // per face: the pole of the outer cell
+};
+
+// The power shape (§3.4): the approximate interior medial axis. Vertex i is
+// the centre of pole vertex_pole[i], with that pole's radius.
+struct PowerShape {
+  std::vector<Index> vertex_pole;
+  std::vector<std::array<Index, 3>> triangles;
+  // Regular-triangulation edges between inner poles in no triangle above.
+  std::vector<std::array<Index, 2>> edges;
+};
+
+struct Statistics {
+  std::size_t input_points = 0;
+  std::size_t samples = 0;             // after merging duplicates
+  std::size_t duplicates_merged = 0;
+  std::size_t delaunay_cells = 0;
+  std::size_t poles = 0;
+  std::size_t hidden_poles = 0;
+  std::size_t inner_poles = 0;
+  std::size_t outer_poles = 0;
+  std::size_t power_cells = 0;         // finite regular-triangulation cells
+  std::size_t crust_vertices = 0;
+  std::size_t crust_faces = 0;
+  // Power-diagram faces dropped: unbounded (never, with consistent labels),
+  // or left with fewer than three corners by welding.
+  std::size_t degenerate_faces_dropped = 0;
+  // Power vertices merged with a neighbour less than weld_tolerance away:
+  // where five or more polar balls meet in one point (every sample is one).
+  std::size_t crust_vertices_welded = 0;
+  // Vertices duplicated because the faces around them formed several fans
+  // (inner cells touching only at a vertex): each copy is a separate vertex.
+  std::size_t non_manifold_vertices_split = 0;
+  std::size_t power_shape_vertices = 0;
+  std::size_t power_shape_triangles = 0;
+  std::size_t power_shape_edges = 0;
+  std::array<double, 7> phase_seconds{};  // indexed by Phase
+};
+
+struct Result {
+  // The samples used: the input without exact duplicates, in input order of
+  // first appearance; input_to_sample maps every input point to one of them.
+  std::vector<Point> samples;
+  std::vector<Index> input_to_sample;
+
+  std::vector<Pole> poles;
+  // The samples of pole p (those whose Voronoi cell has p as a pole) are
+  // pole_samples[pole_sample_offsets[p] .. pole_sample_offsets[p + 1]).
+  std::vector<Index> pole_sample_offsets;
+  std::vector<Index> pole_samples;
+
+  Crust crust;
+  PowerShape power_shape;
+  Statistics stats;
+};
+
+}  // namespace powercrust

@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Steps 1 and 2 of §5: the Delaunay triangulation of the samples plus eight
+// box corners (§3.2), and the two poles of every sample (§5.1).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Robust_weighted_circumcenter_filtered_traits_3.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include "internal/pole_set.h"
+
+namespace powercrust::internal {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::int32_t, K>;
+using Cb = CGAL::Triangulation_cell_base_with_info_3<std::int32_t, K,
+                                                     CGAL::Delaunay_triangulation_cell_base_3<K>>;
+using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
+using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
+
+constexpr std::int32_t kCorner = -1;
+
+void report(const ProgressCallback& progress, Phase phase, double fraction) {
+  if (progress) progress(phase, fraction);
+}
+
+// The samples (info = sample index) and the box corners (info = kCorner).
+Delaunay triangulate(const std::vector<Point>& samples, const Eigen::AlignedBox3d& bounds,
+                     double box_scale) {
+  // A flat input still needs a box with volume: degenerate extents borrow
+  // the largest one.
+  Eigen::Vector3d half = 0.5 * bounds.sizes();
+  const double largest = half.maxCoeff();
+  for (int k = 0; k < 3; ++k) half[k] = std::max(half[k], 1e-3 * largest);
+  half *= box_scale;
+  const Eigen::Vector3d c = bounds.center();
+
+  std::vector<std::pair<K::Point_3, std::int32_t>> input;
+  input.reserve(samples.size() + 8);
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    input.emplace_back(K::Point_3(samples[i].x(), samples[i].y(), samples[i].z()),
+                       static_cast<std::int32_t>(i));
+  for (int corner = 0; corner < 8; ++corner) {
+    const double x = c.x() + ((corner & 1) ? half.x() : -half.x());
+    const double y = c.y() + ((corner & 2) ? half.y() : -half.y());
+    const double z = c.z() + ((corner & 4) ? half.z() : -half.z());
+    input.emplace_back(K::Point_3(x, y, z), kCorner);
+  }
+  Delaunay dt(input.begin(), input.end());
+  return dt;
+}
+
+struct VoronoiVertices {
+  std::vector<Point> centers;
+  std::vector<std::uint8_t> touches_box;
+};
+
+// Numbers the finite cells and computes their circumcentres robustly: a
+// nearly flat tetrahedron's circumcentre is recomputed exactly when the
+// floating-point one cannot be trusted.
+VoronoiVertices voronoi_vertices(Delaunay& dt) {
+  VoronoiVertices vv;
+  vv.centers.reserve(dt.number_of_finite_cells());
+  vv.touches_box.reserve(dt.number_of_finite_cells());
+  CGAL::Robust_circumcenter_filtered_traits_3<K> traits;
+  const auto circumcenter = traits.construct_circumcenter_3_object();
+  std::int32_t index = 0;
+  for (auto c : dt.finite_cell_handles()) {
+    c->info() = index++;
+    const K::Point_3 p = circumcenter(c->vertex(0)->point(), c->vertex(1)->point(),
+                                      c->vertex(2)->point(), c->vertex(3)->point());
+    vv.centers.emplace_back(p.x(), p.y(), p.z());
+    bool corner = false;
+    for (int i = 0; i < 4; ++i) corner |= c->vertex(i)->info() == kCorner;
+    vv.touches_box.push_back(corner);
+  }
+  return vv;
+}
+
+// For each sample, the farthest Voronoi vertex (first pole), then the
+// farthest with a negative dot product against the first (second pole).
+// Two passes over the cells instead of a walk around every vertex.
+std::vector<std::array<std::int32_t, 2>> choose_pole_cells(const Delaunay& dt,
+                                                           const std::vector<Point>& samples,
+                                                           const VoronoiVertices& vv) {
+  std::vector<std::array<std::int32_t, 2>> best(samples.size(), {kNoPole, kNoPole});
+  std::vector<double> best_d2(samples.size(), -1.0);
+  for (auto c : dt.finite_cell_handles())
+    for (int i = 0; i < 4; ++i) {
+      const std::int32_t s = c->vertex(i)->info();
+      if (s == kCorner) continue;
+      const double d2 = (vv.centers[c->info()] - samples[s]).squaredNorm();
+      if (d2 > best_d2[s]) best_d2[s] = d2, best[s][0] = c->info();
+    }
+  std::fill(best_d2.begin(), best_d2.end(), -1.0);
+  for (auto c : dt.finite_cell_handles())
+    for (int i = 0; i < 4; ++i) {
+      const std::int32_t s = c->vertex(i)->info();
+      if (s == kCorner || best[s][0] == kNoPole) continue;
+      const Point& v = vv.centers[c->info()];
+      const Point& p1 = vv.centers[best[s][0]];
+      if ((v - samples[s]).dot(p1 - samples[s]) >= 0) continue;
+      const double d2 = (v - samples[s]).squaredNorm();
+      if (d2 > best_d2[s]) best_d2[s] = d2, best[s][1] = c->info();
+    }
+  return best;
+}
+
+// A Voronoi vertex chosen by several samples becomes one pole.
+PoleSet gather_poles(const std::vector<Point>& samples, const VoronoiVertices& vv,
+                     const std::vector<std::array<std::int32_t, 2>>& pole_cells) {
+  PoleSet poles;
+  std::vector<std::int32_t> pole_of_cell(vv.centers.size(), kNoPole);
+  poles.sample_poles.assign(samples.size(), {kNoPole, kNoPole});
+  for (std::size_t s = 0; s < samples.size(); ++s)
+    for (int k = 0; k < 2; ++k) {
+      const std::int32_t cell = pole_cells[s][k];
+      if (cell == kNoPole) continue;
+      if (pole_of_cell[cell] == kNoPole) {
+        pole_of_cell[cell] = static_cast<std::int32_t>(poles.centers.size());
+        poles.centers.push_back(vv.centers[cell]);
+        poles.radii.push_back((vv.centers[cell] - samples[s]).norm());
+        poles.touches_box.push_back(vv.touches_box[cell]);
+      }
+      poles.sample_poles[s][k] = pole_of_cell[cell];
+    }
+  return poles;
+}
+
+}  // namespace
+
+void index_pole_samples(PoleSet& poles) {
+  poles.sample_offsets.assign(poles.size() + 1, 0);
+  for (const auto& sp : poles.sample_poles)
+    for (std::int32_t p : sp)
+      if (p != kNoPole) ++poles.sample_offsets[p + 1];
+  for (std::size_t p = 0; p < poles.size(); ++p)
+    poles.sample_offsets[p + 1] += poles.sample_offsets[p];
+  poles.samples.resize(poles.sample_offsets.back());
+  std::vector<Index> fill(poles.sample_offsets.begin(), poles.sample_offsets.end() - 1);
+  for (std::size_t s = 0; s < poles.sample_poles.size(); ++s)
+    for (std::int32_t p : poles.sample_poles[s])
+      if (p != kNoPole) poles.samples[fill[p]++] = static_cast<Index>(s);
+}
+
+PoleSet compute_poles(const std::vector<Point>& samples, const Eigen::AlignedBox3d& bounds,
+                      const Options& options, const ProgressCallback& progress) {
+  report(progress, Phase::Delaunay, 0.0);
+  Delaunay dt = triangulate(samples, bounds, options.box_scale);
+  report(progress, Phase::Delaunay, 1.0);
+
+  report(progress, Phase::Poles, 0.0);
+  const VoronoiVertices vv = voronoi_vertices(dt);
+  report(progress, Phase::Poles, 0.4);
+  const auto pole_cells = choose_pole_cells(dt, samples, vv);
+  report(progress, Phase::Poles, 0.8);
+  PoleSet poles = gather_poles(samples, vv, pole_cells);
+  poles.delaunay_cells = vv.centers.size();
+  index_pole_samples(poles);
+  report(progress, Phase::Poles, 1.0);
+  return poles;
+}
+
+}  // namespace powercrust::internal

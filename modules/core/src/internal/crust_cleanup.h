@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include "powercrust/result.h"
+
+namespace powercrust::internal {
+
+struct CleanupCounts {
+  std::size_t vertices_welded = 0;
+  std::size_t faces_dropped = 0;       // fewer than 3 distinct corners after welding
+  std::size_t faces_split = 0;         // a pinched polygon became several
+  std::size_t vertices_duplicated = 0; // to resolve non-manifold vertices
+};
+
+// Degenerate power vertices: where five or more polar balls meet in one
+// point (every sample is such a point) the regular triangulation splits the
+// point into several cells whose power vertices differ only by rounding.
+// Welds the ends of every crust edge shorter than tolerance, collapses the
+// repeated corners this leaves, drops faces with fewer than three corners.
+void weld_short_edges(Crust& crust, double tolerance, CleanupCounts& counts);
+
+// Where inner cells touch only at a vertex, the faces around that vertex
+// form several fans; each fan after the first gets its own copy of the
+// vertex (OpenMesh's import policy), so the crust is a 2-manifold.
+void split_non_manifold_vertices(Crust& crust, CleanupCounts& counts);
+
+}  // namespace powercrust::internal

@@ -1,0 +1,15 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <vector>
+
+#include "internal/pole_set.h"
+#include "internal/power_diagram.h"
+
+namespace powercrust::internal {
+
+// §5.2, Fig. 8: greedy inner/outer labeling by a priority queue of beliefs.
+std::vector<PoleLabel> label_poles(const std::vector<Point>& samples, const PoleSet& poles,
+                                   const PowerDiagram& diagram, const Options& options,
+                                   const ProgressCallback& progress);
+
+}  // namespace powercrust::internal

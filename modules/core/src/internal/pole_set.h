@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "powercrust/options.h"
+#include "powercrust/progress.h"
+#include "powercrust/result.h"
+
+namespace powercrust::internal {
+
+constexpr std::int32_t kNoPole = -1;
+
+// The poles of §5.1: distinct Voronoi vertices chosen as a pole by at least
+// one sample, with their polar balls.
+struct PoleSet {
+  std::vector<Point> centers;
+  std::vector<double> radii;
+  // The polar ball's Delaunay tetrahedron has a box corner as a vertex: the
+  // labeling's starting evidence for "outer" (Fig. 8).
+  std::vector<std::uint8_t> touches_box;
+  // Per sample: its first and second pole (kNoPole where it has none).
+  std::vector<std::array<std::int32_t, 2>> sample_poles;
+  // Per pole, the samples that chose it (CSR, as in Result).
+  std::vector<Index> sample_offsets;
+  std::vector<Index> samples;
+  std::size_t delaunay_cells = 0;
+
+  std::size_t size() const { return centers.size(); }
+};
+
+// Delaunay triangulation of samples plus the corners of a box box_scale times
+// the samples' bounding box, then the two poles of every sample.
+PoleSet compute_poles(const std::vector<Point>& samples, const Eigen::AlignedBox3d& bounds,
+                      const Options& options, const ProgressCallback& progress);
+
+// Fills sample_offsets/samples from sample_poles.
+void index_pole_samples(PoleSet& poles);
+
+}  // namespace powercrust::internal

@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "powercrust/result.h"
+
+namespace powercrust::internal {
+
+// The input after validation: finite coordinates, exact duplicates merged,
+// at least four points not all on one plane.
+struct PreparedSamples {
+  std::vector<Point> samples;
+  std::vector<Index> input_to_sample;
+  std::size_t duplicates = 0;
+  Eigen::AlignedBox3d bounds;
+};
+
+// Throws powercrust::Error when the points cannot bound a solid.
+PreparedSamples prepare_samples(const std::vector<Point>& points);
+
+}  // namespace powercrust::internal

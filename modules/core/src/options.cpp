@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <cmath>
+#include <string>
+
+#include "powercrust/error.h"
+#include "powercrust/options.h"
+#include "powercrust/progress.h"
+
+namespace powercrust {
+
+void validate(const Options& o) {
+  if (!(o.box_scale > 1.0) || !std::isfinite(o.box_scale))
+    throw Error("box_scale must be a finite number > 1, got " + std::to_string(o.box_scale));
+  if (!(o.deep_intersection_cos >= 0.0 && o.deep_intersection_cos < 1.0))
+    throw Error("deep_intersection_cos must be in [0, 1), got " +
+                std::to_string(o.deep_intersection_cos));
+  if (!(o.weld_tolerance >= 0.0 && o.weld_tolerance <= 1e-3))
+    throw Error("weld_tolerance must be in [0, 1e-3], got " + std::to_string(o.weld_tolerance));
+}
+
+const char* phase_name(Phase phase) {
+  switch (phase) {
+    case Phase::Preparing: return "preparing samples";
+    case Phase::Delaunay: return "Delaunay triangulation";
+    case Phase::Poles: return "poles";
+    case Phase::PowerDiagram: return "power diagram";
+    case Phase::Labeling: return "labeling";
+    case Phase::Crust: return "crust";
+    case Phase::PowerShape: return "power shape";
+  }
+  return "?";
+}
+
+}  // namespace powercrust

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Step 3 of §5: the power diagram of the polar balls, as CGAL's regular
+// triangulation of the poles weighted by their squared radii, flattened.
+#include <utility>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Regular_triangulation_3.h>
+#include <CGAL/Robust_weighted_circumcenter_filtered_traits_3.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include "internal/power_diagram.h"
+
+namespace powercrust::internal {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Triangulation_vertex_base_with_info_3<
+    std::int32_t, K, CGAL::Regular_triangulation_vertex_base_3<K>>;
+using Cb = CGAL::Triangulation_cell_base_with_info_3<std::int32_t, K,
+                                                     CGAL::Regular_triangulation_cell_base_3<K>>;
+using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
+using Regular = CGAL::Regular_triangulation_3<K, Tds>;
+using Weighted_point = Regular::Weighted_point;
+
+void report(const ProgressCallback& progress, double fraction) {
+  if (progress) progress(Phase::PowerDiagram, fraction);
+}
+
+Regular triangulate(const std::vector<Point>& centers, const std::vector<double>& radii) {
+  std::vector<std::pair<Weighted_point, std::int32_t>> input;
+  input.reserve(centers.size());
+  for (std::size_t i = 0; i < centers.size(); ++i)
+    input.emplace_back(Weighted_point(K::Point_3(centers[i].x(), centers[i].y(), centers[i].z()),
+                                      radii[i] * radii[i]),
+                       static_cast<std::int32_t>(i));
+  Regular rt;
+  rt.insert(input.begin(), input.end());
+  return rt;
+}
+
+// Cells get consecutive indices (infinite ones too, so that every neighbour
+// has an index); a 3D triangulation is required for cells to exist.
+void copy_cells(Regular& rt, PowerDiagram& pd) {
+  std::int32_t index = 0;
+  for (auto c : rt.all_cell_handles()) c->info() = index++;
+  pd.cell_poles.resize(index);
+  pd.cell_neighbors.resize(index);
+  pd.power_vertices.assign(index, Point::Constant(std::numeric_limits<double>::quiet_NaN()));
+  CGAL::Robust_weighted_circumcenter_filtered_traits_3<K> traits;
+  const auto weighted_circumcenter = traits.construct_weighted_circumcenter_3_object();
+  for (auto c : rt.all_cell_handles()) {
+    const std::int32_t i = c->info();
+    bool finite = true;
+    for (int k = 0; k < 4; ++k) {
+      const bool infinite = rt.is_infinite(c->vertex(k));
+      finite &= !infinite;
+      pd.cell_poles[i][k] = infinite ? kInfinite : c->vertex(k)->info();
+      pd.cell_neighbors[i][k] = c->neighbor(k)->info();
+    }
+    if (!finite) continue;
+    ++pd.finite_cells;
+    const K::Point_3 p = weighted_circumcenter(c->vertex(0)->point(), c->vertex(1)->point(),
+                                               c->vertex(2)->point(), c->vertex(3)->point());
+    pd.power_vertices[i] = Point(p.x(), p.y(), p.z());
+  }
+}
+
+void copy_edges_and_hull(Regular& rt, PowerDiagram& pd) {
+  pd.edges.reserve(rt.number_of_finite_edges());
+  for (const auto& e : rt.finite_edges()) {
+    const auto c = e.first;
+    pd.edges.push_back({c->vertex(e.second)->info(), c->vertex(e.third)->info(), c->info()});
+  }
+  std::vector<Regular::Vertex_handle> hull;
+  rt.adjacent_vertices(rt.infinite_vertex(), std::back_inserter(hull));
+  for (auto v : hull) pd.on_hull[v->info()] = 1;
+}
+
+}  // namespace
+
+PowerDiagram compute_power_diagram(const std::vector<Point>& centers,
+                                   const std::vector<double>& radii,
+                                   const ProgressCallback& progress) {
+  report(progress, 0.0);
+  Regular rt = triangulate(centers, radii);
+  report(progress, 0.7);
+  PowerDiagram pd;
+  pd.hidden.assign(centers.size(), 1);
+  pd.on_hull.assign(centers.size(), 0);
+  for (auto v : rt.finite_vertex_handles()) pd.hidden[v->info()] = 0;
+  if (rt.dimension() == 3) {
+    copy_cells(rt, pd);
+    copy_edges_and_hull(rt, pd);
+  } else {
+    // Poles all on one plane: no cell has volume, every pole is on the hull.
+    for (auto v : rt.finite_vertex_handles()) pd.on_hull[v->info()] = 1;
+  }
+  report(progress, 1.0);
+  return pd;
+}
+
+}  // namespace powercrust::internal

@@ -1,0 +1,1 @@
+# modules/mesh: placeholder until the mesh module lands.

@@ -1,0 +1,1 @@
+# modules/pcl: placeholder.
