@@ -1,12 +1,55 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <algorithm>
-#include <array>
 
 #include "internal/crust_cleanup.h"
 #include "internal/union_find.h"
 
 namespace powercrust::internal {
 namespace {
+
+// The corners of one vertex that are joined across two-face edges form one
+// fan; edges with more than two faces are non-manifold.
+struct FanAnalysis {
+  UnionFind corner_fans;
+  std::vector<std::uint8_t> singular;  // per vertex: on a >2-face edge, or several fans
+};
+
+FanAnalysis analyze_fans(const Polygons& faces, std::size_t vertex_count) {
+  struct Side {
+    Index lo, hi, at_lo, at_hi;  // undirected edge and the face's corners at its ends
+  };
+  std::vector<Side> sides;
+  sides.reserve(faces.indices.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const std::uint32_t o = faces.offsets[f], n = faces.degree(f);
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const Index cu = o + k, cv = o + (k + 1) % n;
+      const Index u = faces.indices[cu], v = faces.indices[cv];
+      sides.push_back({std::min(u, v), std::max(u, v), u < v ? cu : cv, u < v ? cv : cu});
+    }
+  }
+  std::sort(sides.begin(), sides.end(), [](const Side& a, const Side& b) {
+    return a.lo != b.lo ? a.lo < b.lo : a.hi < b.hi;
+  });
+  FanAnalysis fa{UnionFind(faces.indices.size()), std::vector<std::uint8_t>(vertex_count, 0)};
+  for (std::size_t i = 0; i < sides.size();) {
+    std::size_t j = i + 1;
+    while (j < sides.size() && sides[j].lo == sides[i].lo && sides[j].hi == sides[i].hi) ++j;
+    if (j - i > 2) fa.singular[sides[i].lo] = fa.singular[sides[i].hi] = 1;
+    for (std::size_t k = i + 1; k < j; ++k) {
+      fa.corner_fans.unite(sides[i].at_lo, sides[k].at_lo);
+      fa.corner_fans.unite(sides[i].at_hi, sides[k].at_hi);
+    }
+    i = j;
+  }
+  std::vector<std::int64_t> first_fan(vertex_count, -1);
+  for (Index c = 0; c < faces.indices.size(); ++c) {
+    const Index v = faces.indices[c], fan = fa.corner_fans.find(c);
+    if (first_fan[v] < 0) first_fan[v] = fan;
+    else if (first_fan[v] != fan) fa.singular[v] = 1;
+  }
+  return fa;
+}
 
 // Splits a closed corner sequence at repeated vertices into simple cycles;
 // cycles of fewer than three corners are discarded.
@@ -25,6 +68,34 @@ void simple_cycles(const std::vector<Index>& corners, std::vector<std::vector<In
   if (stack.size() >= 3) out.push_back(std::move(stack));
 }
 
+// The crust with every vertex replaced by representative[vertex]; vertex
+// indices stay those of the input (unused ones are removed later).
+Crust relabel(const Crust& crust, const std::vector<Index>& representative,
+              CleanupCounts& counts) {
+  Crust out;
+  out.vertices = crust.vertices;
+  std::vector<Index> corners;
+  std::vector<std::vector<Index>> cycles;
+  for (std::size_t f = 0; f < crust.faces.size(); ++f) {
+    corners.clear();
+    for (const Index* c = crust.faces.begin(f); c != crust.faces.end(f); ++c) {
+      const Index v = representative[*c];
+      if (corners.empty() || corners.back() != v) corners.push_back(v);
+    }
+    while (corners.size() > 1 && corners.front() == corners.back()) corners.pop_back();
+    cycles.clear();
+    simple_cycles(corners, cycles);
+    if (cycles.empty()) ++counts.faces_dropped;
+    if (cycles.size() > 1) ++counts.faces_split;
+    for (const auto& cycle : cycles) {
+      out.faces.add(cycle.data(), cycle.data() + cycle.size());
+      out.inner_pole.push_back(crust.inner_pole[f]);
+      out.outer_pole.push_back(crust.outer_pole[f]);
+    }
+  }
+  return out;
+}
+
 // Keeps the vertices still used, renumbered in order of first use.
 void compact_vertices(Crust& crust) {
   std::vector<std::int64_t> renumber(crust.vertices.size(), -1);
@@ -39,9 +110,7 @@ void compact_vertices(Crust& crust) {
   crust.vertices = std::move(kept);
 }
 
-}  // namespace
-
-void weld_short_edges(Crust& crust, double tolerance, CleanupCounts& counts) {
+std::vector<Index> short_edge_clusters(const Crust& crust, double tolerance) {
   UnionFind uf(crust.vertices.size());
   const double tol2 = tolerance * tolerance;
   for (std::size_t f = 0; f < crust.faces.size(); ++f) {
@@ -52,78 +121,62 @@ void weld_short_edges(Crust& crust, double tolerance, CleanupCounts& counts) {
       if ((crust.vertices[u] - crust.vertices[v]).squaredNorm() <= tol2) uf.unite(u, v);
     }
   }
-  for (Index v = 0; v < crust.vertices.size(); ++v) counts.vertices_welded += uf.find(v) != v;
-  if (counts.vertices_welded == 0) return;
+  std::vector<Index> cluster(crust.vertices.size());
+  for (Index v = 0; v < cluster.size(); ++v) cluster[v] = uf.find(v);
+  return cluster;
+}
 
-  Crust out;
-  out.vertices = crust.vertices;
-  std::vector<Index> corners;
-  std::vector<std::vector<Index>> cycles;
-  for (std::size_t f = 0; f < crust.faces.size(); ++f) {
-    corners.clear();
-    for (const Index* c = crust.faces.begin(f); c != crust.faces.end(f); ++c) {
-      const Index v = uf.find(*c);
-      if (corners.empty() || corners.back() != v) corners.push_back(v);
-    }
-    while (corners.size() > 1 && corners.front() == corners.back()) corners.pop_back();
-    cycles.clear();
-    simple_cycles(corners, cycles);
-    if (cycles.empty()) ++counts.faces_dropped;
-    if (cycles.size() > 1) ++counts.faces_split;
-    for (const auto& cycle : cycles) {
-      out.faces.add(cycle.data(), cycle.data() + cycle.size());
-      out.inner_pole.push_back(crust.inner_pole[f]);
-      out.outer_pole.push_back(crust.outer_pole[f]);
-    }
+}  // namespace
+
+// The unwelded crust is a manifold by construction. A cluster whose welding
+// would make an edge or vertex singular is left unwelded, and the pass is
+// repeated until none does (at worst nothing is welded).
+void weld_short_edges(Crust& crust, double tolerance, CleanupCounts& counts) {
+  const std::vector<Index> cluster = short_edge_clusters(crust, tolerance);
+  std::vector<std::uint8_t> blocked(cluster.size(), 0);
+  for (int round = 0; round < 64; ++round) {
+    std::vector<Index> representative(cluster.size());
+    for (Index v = 0; v < cluster.size(); ++v)
+      representative[v] = blocked[cluster[v]] ? v : cluster[v];
+    CleanupCounts attempt;
+    Crust welded = relabel(crust, representative, attempt);
+    const FanAnalysis fa = analyze_fans(welded.faces, welded.vertices.size());
+    bool clean = true;
+    for (Index v = 0; v < fa.singular.size(); ++v)
+      if (fa.singular[v] && !blocked[cluster[v]] && cluster[v] == representative[v]) {
+        blocked[cluster[v]] = 1;
+        clean = false;
+      }
+    if (!clean) continue;
+    for (Index v = 0; v < cluster.size(); ++v) attempt.vertices_welded += representative[v] != v;
+    counts.vertices_welded += attempt.vertices_welded;
+    counts.faces_dropped += attempt.faces_dropped;
+    counts.faces_split += attempt.faces_split;
+    compact_vertices(welded);
+    crust = std::move(welded);
+    return;
   }
-  compact_vertices(out);
-  crust = std::move(out);
 }
 
 void split_non_manifold_vertices(Crust& crust, CleanupCounts& counts) {
-  // Corners of one vertex that are joined across a two-face edge belong to
-  // the same fan.
-  const Polygons& faces = crust.faces;
-  struct Side {
-    Index lo, hi, from, to;  // undirected edge and the corners at its ends
-  };
-  std::vector<Side> sides;
-  sides.reserve(faces.indices.size());
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    const std::uint32_t o = faces.offsets[f], n = faces.degree(f);
-    for (std::uint32_t k = 0; k < n; ++k) {
-      const Index cu = o + k, cv = o + (k + 1) % n;
-      const Index u = faces.indices[cu], v = faces.indices[cv];
-      sides.push_back({std::min(u, v), std::max(u, v), u < v ? cu : cv, u < v ? cv : cu});
-    }
-  }
-  std::sort(sides.begin(), sides.end(), [](const Side& a, const Side& b) {
-    return a.lo != b.lo ? a.lo < b.lo : a.hi < b.hi;
-  });
-  UnionFind fans(faces.indices.size());
-  for (std::size_t i = 0; i + 1 < sides.size(); ++i)
-    if (sides[i].lo == sides[i + 1].lo && sides[i].hi == sides[i + 1].hi) {
-      fans.unite(sides[i].from, sides[i + 1].from);
-      fans.unite(sides[i].to, sides[i + 1].to);
-    }
+  FanAnalysis fa = analyze_fans(crust.faces, crust.vertices.size());
   // The first fan met keeps the vertex; later fans get copies.
-  std::vector<std::int64_t> owner(crust.vertices.size(), -1);
-  std::vector<Index> copy_of_root(faces.indices.size(), 0);
-  std::vector<std::uint8_t> root_done(faces.indices.size(), 0);
-  for (Index c = 0; c < faces.indices.size(); ++c) {
-    const Index root = fans.find(c), v = faces.indices[c];
-    if (!root_done[root]) {
-      root_done[root] = 1;
-      if (owner[v] < 0) {
-        owner[v] = root;
-        copy_of_root[root] = v;
+  const std::size_t corners = crust.faces.indices.size();
+  std::vector<std::int64_t> copy_of_fan(corners, -1);
+  std::vector<std::uint8_t> vertex_taken(crust.vertices.size(), 0);
+  for (Index c = 0; c < corners; ++c) {
+    const Index fan = fa.corner_fans.find(c), v = crust.faces.indices[c];
+    if (copy_of_fan[fan] < 0) {
+      if (!vertex_taken[v]) {
+        vertex_taken[v] = 1;
+        copy_of_fan[fan] = v;
       } else {
-        copy_of_root[root] = static_cast<Index>(crust.vertices.size());
+        copy_of_fan[fan] = static_cast<std::int64_t>(crust.vertices.size());
         crust.vertices.push_back(crust.vertices[v]);
         ++counts.vertices_duplicated;
       }
     }
-    crust.faces.indices[c] = copy_of_root[root];
+    crust.faces.indices[c] = static_cast<Index>(copy_of_fan[fan]);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // Point::cross, used by every client
 
 #include "powercrust/polygons.h"
 

@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+#include <cstddef>
+#include <vector>
+
+#include "matches.h"
+
+namespace scan2solid {
+
+// Point pairs between two scans: the graph edges of a global alignment.
+struct ScanPair {
+  std::size_t source = 0, target = 0;
+  std::vector<Match> matches;  // source samples -> target samples
+};
+
+// One solve of Lu & Milios' global registration (pcl::registration::LUM) over
+// the pairs: returns for every scan the world-frame correction to apply on
+// the left of its pose. The anchor's correction is the identity. Scans in no
+// pair (or not reached from the anchor) are also left as they are.
+std::vector<Pose> lum_corrections(const ScanGeometry& scans, const std::vector<ScanPair>& pairs,
+                                  std::size_t anchor, int iterations);
+
+}  // namespace scan2solid

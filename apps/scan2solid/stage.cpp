@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "stage.h"
+
+namespace scan2solid {
+
+const char* stage_name(Stage stage) {
+  switch (stage) {
+    case Stage::Reading: return "reading";
+    case Stage::Filtering: return "filtering";
+    case Stage::Surfaces: return "normals";
+    case Stage::Pairwise: return "pairwise ICP";
+    case Stage::Global: return "global alignment";
+    case Stage::Residuals: return "residuals";
+    case Stage::Merging: return "merging";
+  }
+  return "?";
+}
+
+}  // namespace scan2solid

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Mesh files through OpenMesh's readers and writers, chosen by extension
+// (case-insensitive):
+//   .om   OpenMesh's own format: double coordinates and every persistent
+//         property of any type (including Vec3d and the mesh-level
+//         lone_edges); always binary.
+//   .ply  polygons kept; float coordinates; scalar (int/double) vertex and
+//         face properties as extra PLY properties, doubles written as
+//         double. Vec3d and mesh-level properties are not written.
+//   .off  .obj  polygons kept, float coordinates, no properties; text.
+//   .stl  a triangulated copy (STL holds triangles only), float.
+#include <string>
+
+#include "powercrust/mesh/poly_mesh.h"
+
+namespace powercrust::mesh {
+
+struct WriteOptions {
+  bool binary = true;      // .ply and .stl: binary (true) or ascii
+  bool properties = true;  // .om and .ply: write the mesh's properties
+};
+
+// Writes atomically (a temporary file in the target's folder, renamed onto
+// the target when complete). If the format stores float coordinates and
+// rounding moves a vertex by more than 1e-6 of the bounding-box diagonal,
+// *warning (if given) receives a one-line explanation; otherwise it is
+// cleared. Throws powercrust::Error("cannot write PATH: reason"), also for
+// an unknown extension (the message lists the supported ones).
+void write_mesh(const PolyMesh& mesh, const std::string& path, const WriteOptions& options = {},
+                std::string* warning = nullptr);
+
+// Reads a mesh by extension, with the properties the format keeps (.om:
+// all; .ply: the scalar ones) made persistent again. Vertex and face normals
+// are recomputed. Throws powercrust::Error("cannot read PATH: reason").
+PolyMesh read_mesh(const std::string& path);
+
+}  // namespace powercrust::mesh

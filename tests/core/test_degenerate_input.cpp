@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Inputs that break sampling assumptions or general position: each must give
+// a clear powercrust::Error or a valid closed solid, never a crash or hang.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "powercrust/error.h"
+#include "powercrust/reconstruct.h"
+#include "powercrust/surface_check.h"
+#include "shapes.h"
+
+namespace powercrust::test {
+namespace {
+
+// Either an Error with a message, or a closed oriented manifold crust.
+void expect_error_or_solid(const std::vector<Point>& points) {
+  try {
+    const Result r = reconstruct(points);
+    const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
+    EXPECT_TRUE(t.closed_oriented_manifold())
+        << "boundary " << t.boundary_edges << " nm-edges " << t.non_manifold_edges
+        << " nm-vertices " << t.non_manifold_vertices << " misoriented " << t.misoriented_edges;
+  } catch (const Error& e) {
+    EXPECT_FALSE(std::string(e.what()).empty());
+  }
+}
+
+void expect_error(const std::vector<Point>& points, const std::string& fragment) {
+  try {
+    reconstruct(points);
+    FAIL() << "expected an error mentioning '" << fragment << "'";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST(DegenerateInput, TooFewPoints) {
+  expect_error({}, "at least 4");
+  expect_error({Point(0, 0, 0)}, "at least 4");
+  expect_error({Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0)}, "at least 4");
+}
+
+TEST(DegenerateInput, FourPointsOfATetrahedron) {
+  expect_error_or_solid({Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, 0, 1)});
+}
+
+TEST(DegenerateInput, CoplanarAndCollinear) {
+  std::vector<Point> plane, line;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) plane.emplace_back(i * 0.1, j * 0.13 + 0.01 * i, 0.0);
+  for (int i = 0; i < 50; ++i) line.emplace_back(i, 2.0 * i, -3.0 * i);
+  expect_error(plane, "one plane");
+  expect_error(line, "one plane");
+}
+
+TEST(DegenerateInput, NaNAndInfinity) {
+  auto pts = sphere().sample(100, Density::Uniform, 1);
+  pts[17].y() = std::numeric_limits<double>::quiet_NaN();
+  expect_error(pts, "point 17");
+  pts[17].y() = std::numeric_limits<double>::infinity();
+  expect_error(pts, "point 17");
+}
+
+TEST(DegenerateInput, EveryPointDuplicatedIsMerged) {
+  const auto once = sphere().sample(2000, Density::Uniform, 2);
+  std::vector<Point> thrice;
+  for (int k = 0; k < 3; ++k) thrice.insert(thrice.end(), once.begin(), once.end());
+  const Result r = reconstruct(thrice);
+  EXPECT_EQ(r.stats.duplicates_merged, 2 * once.size());
+  EXPECT_EQ(r.samples.size(), once.size());
+  EXPECT_TRUE(check_surface(r.crust.faces, r.crust.vertices.size()).closed_oriented_manifold());
+  EXPECT_EQ(r.input_to_sample[once.size() + 5], r.input_to_sample[5]);
+}
+
+TEST(DegenerateInput, CubicLatticeIsCosphericalEverywhere) {
+  std::vector<Point> lattice;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      for (int k = 0; k < 8; ++k) lattice.emplace_back(i, j, k);
+  expect_error_or_solid(lattice);
+}
+
+TEST(DegenerateInput, CubeSurfaceLattice) {
+  std::vector<Point> pts;
+  const int n = 12;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      for (int k = 0; k <= n; ++k)
+        if (i == 0 || j == 0 || k == 0 || i == n || j == n || k == n) pts.emplace_back(i, j, k);
+  expect_error_or_solid(pts);
+}
+
+TEST(DegenerateInput, LatitudeLongitudeSphereGrid) {
+  std::vector<Point> pts;
+  const double pi = 3.14159265358979323846;
+  for (int i = 1; i < 40; ++i)
+    for (int j = 0; j < 80; ++j) {
+      const double th = pi * i / 40, ph = 2 * pi * j / 80;
+      pts.emplace_back(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+    }
+  pts.emplace_back(0, 0, 1);
+  pts.emplace_back(0, 0, -1);
+  expect_error_or_solid(pts);
+  const Result r = reconstruct(pts);
+  EXPECT_EQ(check_surface(r.crust.faces, r.crust.vertices.size()).genus(), 0);
+}
+
+TEST(DegenerateInput, TwoFarApartClusters) {
+  auto a = sphere().sample(1500, Density::Uniform, 3);
+  for (Point p : sphere().sample(1500, Density::Uniform, 4)) a.push_back(p + Point(1000, 0, 0));
+  const Result r = reconstruct(a);
+  const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
+  EXPECT_TRUE(t.closed_oriented_manifold());
+  EXPECT_EQ(t.components, 2u);
+}
+
+TEST(DegenerateInput, FarFromTheOriginAndTinyOrHugeScale) {
+  const auto base = ellipsoid().sample(3000, Density::Uniform, 5);
+  for (double scale : {1e-6, 1e6})
+    for (double offset : {0.0, 1e7}) {
+      std::vector<Point> pts;
+      for (const Point& p : base) pts.push_back(p * scale + Point::Constant(offset));
+      const Result r = reconstruct(pts);
+      const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
+      EXPECT_TRUE(t.closed_oriented_manifold())
+          << "scale " << scale << " offset " << offset << ": boundary " << t.boundary_edges
+          << " nm-edges " << t.non_manifold_edges << " nm-vertices " << t.non_manifold_vertices
+          << " misoriented " << t.misoriented_edges << " degenerate " << t.degenerate_faces;
+    }
+}
+
+TEST(DegenerateInput, BadOptions) {
+  const auto pts = sphere().sample(100, Density::Uniform, 1);
+  Options o;
+  o.deep_intersection_cos = 1.5;
+  EXPECT_THROW(reconstruct(pts, o), Error);
+  o = Options{};
+  o.box_scale = 0.5;
+  EXPECT_THROW(reconstruct(pts, o), Error);
+}
+
+}  // namespace
+}  // namespace powercrust::test
