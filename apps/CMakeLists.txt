@@ -1,2 +1,3 @@
+add_subdirectory(common)
 add_subdirectory(powercrust)
 add_subdirectory(scan2solid)

@@ -1,1 +1,6 @@
-
+if(NOT TARGET powercrust_mesh)
+  return()
+endif()
+add_executable(powercrust main.cpp)
+target_link_libraries(powercrust PRIVATE powercrust_app_common PowerCrust::mesh)
+install(TARGETS powercrust RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -115,9 +115,9 @@ void sweep_rounds(Workspace& w, const RegistrationOptions& o, const StageProgres
   for (int round = 1; round <= o.global_rounds; ++round) {
     const double moved = icp_sweep(w, progress, Stage::Global);
     report(progress, Stage::Global, std::size_t(round), std::size_t(o.global_rounds));
-    if (moved < w.icp.min_motion) break;
+    if (moved < w.icp.min_motion) break;  // settled: further rounds change nothing
   }
-  report(progress, Stage::Global, 1, 1);
+  report(progress, Stage::Global, std::size_t(o.global_rounds), std::size_t(o.global_rounds));
 }
 
 double largest_motion(const Workspace& w, const Scan& scan, std::size_t s) {

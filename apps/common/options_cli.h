@@ -1,0 +1,13 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The command-line face of powercrust::Options, shared by both apps so that
+// every option has one name, one default and one help text.
+#include <CLI/CLI.hpp>
+
+#include "powercrust/options.h"
+
+namespace powercrust::app {
+
+void add_algorithm_options(CLI::App& cli, Options& options);
+
+}  // namespace powercrust::app

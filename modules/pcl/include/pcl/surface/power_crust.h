@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// pcl::PowerCrust: the power crust (Amenta, Choi, Kolluri 2001) as a PCL
+// surface reconstruction method, used like pcl::Poisson or
+// pcl::GreedyProjectionTriangulation:
+//
+//   pcl::PowerCrust<pcl::PointXYZ> pc;
+//   pc.setInputCloud(cloud);          // setIndices(...) is respected
+//   pcl::PolygonMesh mesh;
+//   pc.reconstruct(mesh);             // closed polygon surface
+//   powercrust::mesh::PolyMesh om;
+//   pc.reconstruct(om);               // OpenMesh, with medial-axis properties
+//
+// It needs no search tree. Explicitly instantiated for the common PCL point
+// types (see power_crust.cpp); for others include
+// <pcl/surface/impl/power_crust.hpp>.
+#include <memory>
+#include <string>
+
+#include <pcl/PolygonMesh.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/surface/reconstruction.h>
+
+#include "powercrust/mesh/poly_mesh.h"
+#include "powercrust/options.h"
+#include "powercrust/result.h"
+
+namespace powercrust {
+
+template <typename PointInT>
+class PowerCrust : public pcl::SurfaceReconstruction<PointInT> {
+ public:
+  using Ptr = std::shared_ptr<PowerCrust<PointInT>>;
+  using ConstPtr = std::shared_ptr<const PowerCrust<PointInT>>;
+  using pcl::SurfaceReconstruction<PointInT>::reconstruct;
+
+  PowerCrust() { this->check_tree_ = false; }
+
+  // All parameters at once; see powercrust/options.h for their meaning.
+  void setOptions(const Options& options) { options_ = options; }
+  const Options& getOptions() const { return options_; }
+
+  // Deep intersection of polar balls (paper §5.2): alpha in radians, or
+  // directly -cos(alpha). The paper's default alpha = arccos(-0.4).
+  void setDeepIntersectionAngle(double alpha);
+  double getDeepIntersectionAngle() const;
+  void setDeepIntersectionCosine(double minus_cos_alpha) {
+    options_.deep_intersection_cos = minus_cos_alpha;
+  }
+  double getDeepIntersectionCosine() const { return options_.deep_intersection_cos; }
+  void setBoxScale(double scale) { options_.box_scale = scale; }
+  double getBoxScale() const { return options_.box_scale; }
+  void setWeldTolerance(double fraction_of_diagonal) {
+    options_.weld_tolerance = fraction_of_diagonal;
+  }
+  double getWeldTolerance() const { return options_.weld_tolerance; }
+  void setNumberOfThreads(unsigned threads) { options_.threads = threads; }
+  unsigned getNumberOfThreads() const { return options_.threads; }
+
+  // Guards against a missing input cloud (PCL's base dereferences it).
+  void reconstruct(pcl::PolygonMesh& output) override;
+  void reconstruct(pcl::PointCloud<PointInT>& points,
+                   std::vector<pcl::Vertices>& polygons) override;
+  // The crust as an OpenMesh PolyMesh with the medial-axis properties of
+  // powercrust/mesh/poly_mesh.h. Returns false (and an empty mesh) on error.
+  bool reconstruct(mesh::PolyMesh& output);
+
+  // Of the last successful reconstruction: the medial axis (power shape),
+  // the poles (intensity = ball radius), the full result.
+  void getMedialAxis(pcl::PolygonMesh& medial_axis) const;
+  void getMedialAxis(mesh::PolyMesh& medial_axis) const;
+  void getPoles(pcl::PointCloud<pcl::PointXYZI>& poles,
+                std::vector<PoleLabel>* labels = nullptr) const;
+  const Result* getResult() const { return result_.get(); }
+  // Why the last reconstruction failed, empty after a success.
+  const std::string& getLastError() const { return last_error_; }
+
+ protected:
+  std::string getClassName() const override { return "PowerCrust"; }
+  void performReconstruction(pcl::PolygonMesh& output) override;
+  void performReconstruction(pcl::PointCloud<PointInT>& points,
+                             std::vector<pcl::Vertices>& polygons) override;
+
+ private:
+  bool run();
+
+  Options options_;
+  std::shared_ptr<const Result> result_;
+  std::string last_error_;
+};
+
+}  // namespace powercrust
+
+namespace pcl {
+template <typename PointInT>
+using PowerCrust = powercrust::PowerCrust<PointInT>;
+}  // namespace pcl
+
+#define POWERCRUST_PCL_POINT_TYPES(F)                                                     \
+  F(pcl::PointXYZ) F(pcl::PointXYZI) F(pcl::PointXYZL) F(pcl::PointXYZRGB)                \
+  F(pcl::PointXYZRGBA) F(pcl::PointXYZRGBL) F(pcl::PointNormal) F(pcl::PointXYZRGBNormal) \
+  F(pcl::PointXYZINormal) F(pcl::PointXYZLNormal) F(pcl::PointWithViewpoint)
+
+#ifndef POWERCRUST_PCL_INSTANTIATING
+#define POWERCRUST_PCL_EXTERN(T) extern template class powercrust::PowerCrust<T>;
+POWERCRUST_PCL_POINT_TYPES(POWERCRUST_PCL_EXTERN)
+#undef POWERCRUST_PCL_EXTERN
+#endif

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# The powercrust app on bad input: a one-line error, a non-zero exit and no
+# output file (nor a temporary one); on good input: exit 0 and the files.
+set -u
+app="$1"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+
+# expect_failure NAME ARGS...: exit != 0, exactly one stderr line, no outputs.
+expect_failure() {
+  local name="$1"; shift
+  "$app" "$@" >"$work/stdout" 2>"$work/stderr"
+  local rc=$? lines
+  lines=$(wc -l <"$work/stderr")
+  local leftovers
+  leftovers=$(find "$work/out" -mindepth 1 2>/dev/null | wc -l)
+  if [ "$rc" -eq 0 ] || [ "$lines" -ne 1 ] || [ "$leftovers" -ne 0 ]; then
+    echo "FAIL $name: exit $rc, $lines stderr lines, $leftovers files left"; cat "$work/stderr"
+    failures=$((failures + 1))
+  else
+    echo "ok   $name: $(cat "$work/stderr")"
+  fi
+  rm -rf "$work/out"; mkdir -p "$work/out"
+}
+
+# A unit sphere, 3000 points, from a fixed-seed generator.
+awk 'BEGIN { srand(7); for (i = 0; i < 3000; i++) { z = 2*rand()-1; t = 6.283185307*rand();
+     r = sqrt(1-z*z); printf "%.9f %.9f %.9f\n", r*cos(t), r*sin(t), z } }' >"$work/sphere.xyz"
+: >"$work/empty.xyz"
+{ head -n 10 "$work/sphere.xyz"; echo "0.1 nan 0.3"; tail -n 100 "$work/sphere.xyz"; } >"$work/nan.xyz"
+printf 'hello world\nthis is not a point file\n' >"$work/words.xyz"
+head -c 3000 /dev/urandom >"$work/garbage.ply"
+mkdir -p "$work/out"
+
+expect_failure missing-file "$work/nope.xyz" -o "$work/out/a.ply"
+expect_failure empty-file "$work/empty.xyz" -o "$work/out/a.ply"
+expect_failure nan-coordinate "$work/nan.xyz" -o "$work/out/a.ply"
+expect_failure not-points "$work/words.xyz" -o "$work/out/a.ply"
+expect_failure garbage-ply "$work/garbage.ply" -o "$work/out/a.ply"
+expect_failure bad-option "$work/sphere.xyz" -o "$work/out/a.ply" --deep-angle-cos 2
+expect_failure unknown-option "$work/sphere.xyz" -o "$work/out/a.ply" --frobnicate
+expect_failure unknown-extension "$work/sphere.xyz" -o "$work/out/a.xyzw"
+expect_failure missing-output-dir "$work/sphere.xyz" -o "$work/out/no/such/dir/a.ply"
+
+if "$app" "$work/sphere.xyz" -o "$work/out/s.ply" --mat "$work/out/m.ply" --quiet 2>"$work/stderr" &&
+   [ -s "$work/out/s.ply" ] && [ -s "$work/out/m.ply" ] && [ ! -s "$work/stderr" ] &&
+   [ "$(find "$work/out" -mindepth 1 | wc -l)" -eq 2 ]; then
+  echo "ok   sphere: solid and medial axis written, quiet"
+else
+  echo "FAIL sphere"; cat "$work/stderr"; failures=$((failures + 1))
+fi
+if "$app" "$work/nan.xyz" -o "$work/out/n.off" --skip-nonfinite --quiet 2>"$work/stderr" &&
+   [ -s "$work/out/n.off" ]; then
+  echo "ok   skip-nonfinite: the NaN line skipped, solid written"
+else
+  echo "FAIL skip-nonfinite"; cat "$work/stderr"; failures=$((failures + 1))
+fi
+exit $((failures > 0))
