@@ -7,6 +7,9 @@ add_library(powercrust_core
   src/labeling.cpp
   src/crust_extraction.cpp
   src/crust_cleanup.cpp
+  src/intentional_holes.cpp
+  src/offset_surface.cpp
+  src/medial_axis_simplification.cpp
   src/power_shape.cpp
   src/surface_check.cpp
   src/reconstruct.cpp

@@ -13,16 +13,21 @@
 namespace powercrust::internal {
 
 Crust extract_crust(const PowerDiagram& pd, const std::vector<PoleLabel>& labels,
-                    std::size_t& faces_dropped, const ProgressCallback& progress) {
+                    const FaceFilter& omit, std::size_t& faces_dropped,
+                    std::size_t& faces_omitted, const ProgressCallback& progress) {
   if (progress) progress(Phase::Crust, 0.0);
   Crust crust;
   std::vector<std::int32_t> vertex_of_cell(pd.cell_poles.size(), -1);
   std::vector<Index> corners;
-  faces_dropped = 0;
+  faces_dropped = faces_omitted = 0;
   for (const auto& e : pd.edges) {
     if (labels[e.a] == labels[e.b]) continue;
     const bool a_inner = labels[e.a] == PoleLabel::Inner;
     const std::int32_t inner = a_inner ? e.a : e.b, outer = a_inner ? e.b : e.a;
+    if (omit && omit(inner, outer)) {
+      ++faces_omitted;
+      continue;
+    }
     corners.clear();
     bool bounded = true;
     circulate_edge(pd, inner, outer, e.cell, [&](std::int32_t cell) {

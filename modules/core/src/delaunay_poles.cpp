@@ -13,6 +13,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include "internal/pole_set.h"
+#include "internal/skinnyness_test.h"
 
 namespace powercrust::internal {
 namespace {
@@ -59,6 +60,7 @@ Delaunay triangulate(const std::vector<Point>& samples, const Eigen::AlignedBox3
 struct VoronoiVertices {
   std::vector<Point> centers;
   std::vector<std::uint8_t> touches_box;
+  std::vector<std::array<std::int32_t, 4>> samples;  // the cell's vertices (kCorner = box)
 };
 
 // Numbers the finite cells and computes their circumcentres robustly: a
@@ -77,8 +79,13 @@ VoronoiVertices voronoi_vertices(Delaunay& dt) {
                                       c->vertex(2)->point(), c->vertex(3)->point());
     vv.centers.emplace_back(p.x(), p.y(), p.z());
     bool corner = false;
-    for (int i = 0; i < 4; ++i) corner |= c->vertex(i)->info() == kCorner;
+    std::array<std::int32_t, 4> on_ball;
+    for (int i = 0; i < 4; ++i) {
+      on_ball[i] = c->vertex(i)->info();
+      corner |= on_ball[i] == kCorner;
+    }
     vv.touches_box.push_back(corner);
+    vv.samples.push_back(on_ball);
   }
   return vv;
 }
@@ -112,13 +119,59 @@ std::vector<std::array<std::int32_t, 2>> choose_pole_cells(const Delaunay& dt,
   return best;
 }
 
+// §6.1: per sample, the smallest LFS lower bound over its Voronoi vertices.
+std::vector<double> skinny_lfs_bounds(const Delaunay& dt, const std::vector<Point>& samples,
+                                      const VoronoiVertices& vv,
+                                      const std::vector<std::array<std::int32_t, 2>>& pole_cells,
+                                      double lambda) {
+  std::vector<double> bound(samples.size(), std::numeric_limits<double>::infinity());
+  for (auto c : dt.finite_cell_handles())
+    for (int i = 0; i < 4; ++i) {
+      const std::int32_t s = c->vertex(i)->info();
+      if (s == kCorner || pole_cells[s][0] == kNoPole) continue;
+      const Point normal = (vv.centers[pole_cells[s][0]] - samples[s]).normalized();
+      bound[s] = std::min(bound[s], lfs_lower_bound(samples[s], normal, vv.centers[c->info()],
+                                                     lambda));
+    }
+  return bound;
+}
+
+// Discards the poles closer to their sample than the LFS bound (Lemma 2
+// says a pole is at least LFS(s) away); with sharp corners, both of them.
+void apply_noise_test(const std::vector<Point>& samples, const VoronoiVertices& vv,
+                      const std::vector<double>& bound, bool sharp,
+                      std::vector<std::array<std::int32_t, 2>>& pole_cells) {
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    bool failed = false;
+    for (std::int32_t& cell : pole_cells[s]) {
+      if (cell == kNoPole || (vv.centers[cell] - samples[s]).norm() >= bound[s]) continue;
+      cell = kNoPole;
+      failed = true;
+    }
+    if (failed && sharp) pole_cells[s] = {kNoPole, kNoPole};
+  }
+}
+
+std::vector<double> nearest_sample_distances(const Delaunay& dt, std::size_t n) {
+  std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
+  for (const auto& e : dt.finite_edges()) {
+    const std::int32_t a = e.first->vertex(e.second)->info(), b = e.first->vertex(e.third)->info();
+    if (a == kCorner || b == kCorner) continue;
+    const double d = std::sqrt(CGAL::squared_distance(e.first->vertex(e.second)->point(),
+                                                      e.first->vertex(e.third)->point()));
+    nearest[a] = std::min(nearest[a], d);
+    nearest[b] = std::min(nearest[b], d);
+  }
+  return nearest;
+}
+
 // A Voronoi vertex chosen by several samples becomes one pole.
 PoleSet gather_poles(const std::vector<Point>& samples, const VoronoiVertices& vv,
                      const std::vector<std::array<std::int32_t, 2>>& pole_cells) {
   PoleSet poles;
   std::vector<std::int32_t> pole_of_cell(vv.centers.size(), kNoPole);
   poles.sample_poles.assign(samples.size(), {kNoPole, kNoPole});
-  for (std::size_t s = 0; s < samples.size(); ++s)
+  for (std::size_t s = 0; s < samples.size(); ++s) {
     for (int k = 0; k < 2; ++k) {
       const std::int32_t cell = pole_cells[s][k];
       if (cell == kNoPole) continue;
@@ -127,10 +180,22 @@ PoleSet gather_poles(const std::vector<Point>& samples, const VoronoiVertices& v
         poles.centers.push_back(vv.centers[cell]);
         poles.radii.push_back((vv.centers[cell] - samples[s]).norm());
         poles.touches_box.push_back(vv.touches_box[cell]);
+        poles.ball_samples.push_back(vv.samples[cell]);
       }
       poles.sample_poles[s][k] = pole_of_cell[cell];
     }
+    poles.samples_without_poles += pole_cells[s][0] == kNoPole && pole_cells[s][1] == kNoPole;
+  }
   return poles;
+}
+
+std::size_t count_cells(const std::vector<std::array<std::int32_t, 2>>& pole_cells,
+                        std::size_t cell_count) {
+  std::vector<std::uint8_t> used(cell_count, 0);
+  for (const auto& pc : pole_cells)
+    for (std::int32_t c : pc)
+      if (c != kNoPole) used[c] = 1;
+  return static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
 }
 
 }  // namespace
@@ -158,10 +223,18 @@ PoleSet compute_poles(const std::vector<Point>& samples, const Eigen::AlignedBox
   report(progress, Phase::Poles, 0.0);
   const VoronoiVertices vv = voronoi_vertices(dt);
   report(progress, Phase::Poles, 0.4);
-  const auto pole_cells = choose_pole_cells(dt, samples, vv);
+  auto pole_cells = choose_pole_cells(dt, samples, vv);
+  report(progress, Phase::Poles, 0.6);
+  const std::size_t chosen = count_cells(pole_cells, vv.centers.size());
+  if (options.noise_lambda > 0) {
+    const auto bound = skinny_lfs_bounds(dt, samples, vv, pole_cells, options.noise_lambda);
+    apply_noise_test(samples, vv, bound, options.sharp_corners, pole_cells);
+  }
   report(progress, Phase::Poles, 0.8);
   PoleSet poles = gather_poles(samples, vv, pole_cells);
   poles.delaunay_cells = vv.centers.size();
+  poles.discarded_by_noise_test = chosen - poles.size();
+  poles.sample_spacing = nearest_sample_distances(dt, samples.size());
   index_pole_samples(poles);
   report(progress, Phase::Poles, 1.0);
   return poles;

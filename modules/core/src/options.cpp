@@ -14,6 +14,18 @@ void validate(const Options& o) {
   if (!(o.deep_intersection_cos >= 0.0 && o.deep_intersection_cos < 1.0))
     throw Error("deep_intersection_cos must be in [0, 1), got " +
                 std::to_string(o.deep_intersection_cos));
+  if (!(o.noise_lambda >= 0.0 && o.noise_lambda < 1.0))
+    throw Error("noise lambda must be in [0, 1), got " + std::to_string(o.noise_lambda));
+  if (o.sharp_corners && o.noise_lambda <= 0.0)
+    throw Error("sharp corners need the noise test: give a lambda > 0");
+  if (!(o.hole_factor >= 0.0) || !std::isfinite(o.hole_factor))
+    throw Error("hole factor must be a finite number >= 0, got " + std::to_string(o.hole_factor));
+  if (!std::isfinite(o.offset)) throw Error("offset must be finite");
+  if (!(o.simplify_epsilon >= 0.0 && o.simplify_delta >= 0.0) ||
+      !std::isfinite(o.simplify_epsilon) || !std::isfinite(o.simplify_delta))
+    throw Error("simplification epsilon and delta must be finite numbers >= 0");
+  if (o.simplify_delta > 0.0 && o.simplify_epsilon <= 0.0)
+    throw Error("simplification delta needs an epsilon > 0");
   if (!(o.weld_tolerance >= 0.0 && o.weld_tolerance <= 1e-3))
     throw Error("weld_tolerance must be in [0, 1e-3], got " + std::to_string(o.weld_tolerance));
 }
@@ -25,6 +37,7 @@ const char* phase_name(Phase phase) {
     case Phase::Poles: return "poles";
     case Phase::PowerDiagram: return "power diagram";
     case Phase::Labeling: return "labeling";
+    case Phase::Refinement: return "ball refinement";
     case Phase::Crust: return "crust";
     case Phase::PowerShape: return "power shape";
   }

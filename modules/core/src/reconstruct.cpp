@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The pipeline of §5, one step per file:
 //   input_preparation -> delaunay_poles -> power_diagram -> labeling
-//   -> crust_extraction -> power_shape
+//   -> [offset_surface, medial_axis_simplification: a new power diagram]
+//   -> crust_extraction (+ intentional_holes, crust_cleanup) -> power_shape
+#include <algorithm>
 #include <chrono>
+#include <memory>
 
+#include "internal/ball_refinement.h"
 #include "internal/crust_cleanup.h"
 #include "internal/crust_extraction.h"
+#include "internal/intentional_holes.h"
 #include "internal/labeling.h"
 #include "internal/pole_set.h"
 #include "internal/power_diagram.h"
@@ -16,6 +21,8 @@
 
 namespace powercrust {
 namespace {
+
+static_assert(std::tuple_size<decltype(Statistics::phase_seconds)>::value == kPhaseCount);
 
 // Forwards progress and times each phase from its first to its last report.
 class PhaseClock {
@@ -38,18 +45,76 @@ class PhaseClock {
   std::array<std::chrono::steady_clock::time_point, kPhaseCount> start_{};
 };
 
-void copy_poles(const internal::PoleSet& ps, const internal::PowerDiagram& pd,
-                const std::vector<PoleLabel>& labels, Result& r) {
+// The balls of the final power diagram: all poles, or after §7.2/§7.3 a
+// subset with new radii. ball_pole maps a ball back to its pole.
+struct FinalBalls {
+  std::vector<std::int32_t> ball_pole;
+  std::vector<Point> centers;
+  std::vector<double> radii;
+  std::vector<PoleLabel> labels;
+};
+
+bool refines(const Options& o) { return o.offset != 0.0 || o.simplify_epsilon > 0.0; }
+
+FinalBalls refine_balls(const internal::PoleSet& poles, const std::vector<Point>& samples,
+                        const internal::PowerDiagram& diagram,
+                        const std::vector<PoleLabel>& labels, const Options& o, Statistics& st) {
+  std::vector<std::uint8_t> keep(poles.size(), 1);
+  std::vector<double> radii = poles.radii;
+  internal::RefinementCounts counts;
+  if (o.simplify_epsilon > 0) {
+    internal::remove_unstable_balls(poles, samples, o.simplify_epsilon, keep, counts);
+    internal::remove_redundant_balls(poles.centers, radii, labels, diagram, o.simplify_delta,
+                                     keep, counts);
+  }
+  if (o.offset != 0.0) internal::offset_balls(labels, o.offset, radii, keep, counts);
+  st.poles_unstable = counts.unstable;
+  st.poles_redundant = counts.redundant;
+  st.balls_dropped_offset = counts.dropped_by_offset;
+  FinalBalls fb;
+  for (std::size_t p = 0; p < poles.size(); ++p)
+    if (keep[p]) {
+      fb.ball_pole.push_back(static_cast<std::int32_t>(p));
+      fb.centers.push_back(poles.centers[p]);
+      fb.radii.push_back(radii[p]);
+      fb.labels.push_back(labels[p]);
+    }
+  return fb;
+}
+
+void copy_poles(const internal::PoleSet& ps, const FinalBalls& fb,
+                const internal::PowerDiagram& pd, const std::vector<PoleLabel>& labels,
+                Result& r) {
   r.poles.resize(ps.size());
-  for (std::size_t p = 0; p < ps.size(); ++p) {
-    r.poles[p] = {ps.centers[p], ps.radii[p], labels[p], pd.hidden[p] != 0};
-    r.stats.hidden_poles += pd.hidden[p] != 0;
-    r.stats.inner_poles += labels[p] == PoleLabel::Inner;
-    r.stats.outer_poles += labels[p] == PoleLabel::Outer;
+  for (std::size_t p = 0; p < ps.size(); ++p)
+    r.poles[p] = {ps.centers[p], ps.radii[p], labels[p], true, true};
+  for (std::size_t b = 0; b < fb.ball_pole.size(); ++b) {
+    Pole& pole = r.poles[fb.ball_pole[b]];
+    pole.radius = fb.radii[b];
+    pole.removed = false;
+    pole.hidden = pd.hidden[b] != 0;
+  }
+  for (const Pole& pole : r.poles) {
+    r.stats.hidden_poles += pole.hidden && !pole.removed;
+    r.stats.inner_poles += pole.label == PoleLabel::Inner;
+    r.stats.outer_poles += pole.label == PoleLabel::Outer;
   }
   r.pole_sample_offsets = ps.sample_offsets;
   r.pole_samples = ps.samples;
   r.stats.poles = ps.size();
+  r.stats.poles_discarded_noise = ps.discarded_by_noise_test;
+  r.stats.samples_without_poles = ps.samples_without_poles;
+}
+
+internal::FaceFilter hole_filter(const internal::PoleSet& poles, const FinalBalls& fb,
+                                 const Options& o) {
+  if (o.hole_factor <= 0) return {};
+  auto spacing = std::make_shared<std::vector<double>>(internal::pole_spacing(poles));
+  return [spacing, &fb, &o](std::int32_t in, std::int32_t out) {
+    return internal::is_hole_face(fb.centers[in], fb.radii[in], (*spacing)[fb.ball_pole[in]],
+                                  fb.centers[out], fb.radii[out], (*spacing)[fb.ball_pole[out]],
+                                  o);
+  };
 }
 
 void clean_crust(double tolerance, Result& r) {
@@ -61,12 +126,25 @@ void clean_crust(double tolerance, Result& r) {
   r.stats.non_manifold_vertices_split = counts.vertices_duplicated;
 }
 
+// Crust and power shape refer to balls; the result refers to poles.
+void map_balls_to_poles(const FinalBalls& fb, Result& r) {
+  for (Index& p : r.crust.inner_pole) p = fb.ball_pole[p];
+  for (Index& p : r.crust.outer_pole) p = fb.ball_pole[p];
+  for (Index& p : r.power_shape.vertex_pole) p = fb.ball_pole[p];
+}
+
 void count_outputs(Result& r) {
   r.stats.crust_vertices = r.crust.vertices.size();
   r.stats.crust_faces = r.crust.faces.size();
   r.stats.power_shape_vertices = r.power_shape.vertex_pole.size();
   r.stats.power_shape_triangles = r.power_shape.triangles.size();
   r.stats.power_shape_edges = r.power_shape.edges.size();
+}
+
+FinalBalls all_balls(const internal::PoleSet& poles, const std::vector<PoleLabel>& labels) {
+  FinalBalls fb{std::vector<std::int32_t>(poles.size()), poles.centers, poles.radii, labels};
+  for (std::size_t p = 0; p < poles.size(); ++p) fb.ball_pole[p] = static_cast<std::int32_t>(p);
+  return fb;
 }
 
 }  // namespace
@@ -88,17 +166,29 @@ Result reconstruct(const std::vector<Point>& points, const Options& options,
   const internal::PoleSet poles =
       internal::compute_poles(prepared.samples, prepared.bounds, options, report);
   r.stats.delaunay_cells = poles.delaunay_cells;
-  const internal::PowerDiagram diagram =
+  internal::PowerDiagram diagram =
       internal::compute_power_diagram(poles.centers, poles.radii, report);
-  r.stats.power_cells = diagram.finite_cells;
   const auto labels = internal::label_poles(prepared.samples, poles, diagram, options, report);
-  copy_poles(poles, diagram, labels, r);
-  if (r.stats.inner_poles == 0)
-    throw Error("no pole was labeled inner: the points enclose no volume");
 
-  r.crust = internal::extract_crust(diagram, labels, r.stats.degenerate_faces_dropped, report);
+  FinalBalls balls = all_balls(poles, labels);
+  if (refines(options)) {
+    report(Phase::Refinement, 0.0);
+    balls = refine_balls(poles, prepared.samples, diagram, labels, options, r.stats);
+    diagram = internal::compute_power_diagram(balls.centers, balls.radii, {});
+    report(Phase::Refinement, 1.0);
+  }
+  r.stats.power_cells = diagram.finite_cells;
+  copy_poles(poles, balls, diagram, labels, r);
+  if (std::find(balls.labels.begin(), balls.labels.end(), PoleLabel::Inner) == balls.labels.end())
+    throw Error(r.stats.inner_poles == 0 ? "no pole was labeled inner: the points enclose no volume"
+                                         : "the offset or simplification removed every inner ball");
+
+  r.crust = internal::extract_crust(diagram, balls.labels, hole_filter(poles, balls, options),
+                                    r.stats.degenerate_faces_dropped, r.stats.faces_omitted_holes,
+                                    report);
   clean_crust(options.weld_tolerance * prepared.bounds.diagonal().norm(), r);
-  r.power_shape = internal::extract_power_shape(diagram, labels, report);
+  r.power_shape = internal::extract_power_shape(diagram, balls.labels, report);
+  map_balls_to_poles(balls, r);
   r.samples = std::move(prepared.samples);
   r.input_to_sample = std::move(prepared.input_to_sample);
   count_outputs(r);

@@ -19,6 +19,39 @@ struct Options {
   // The paper's default alpha = arccos(-0.4) gives 0.4. Range [0, 1).
   double deep_intersection_cos = 0.4;
 
+  // §6.1 noise: the user's estimate lambda of r' (the sampling ratio). When
+  // > 0, every sample's Voronoi cell gets the 'skinnyness' test: the lower
+  // bound on LFS(s) from each Voronoi vertex x at angle beta > lambda to the
+  // estimated normal, min_x d(s, x) sin(beta - lambda) / lambda; a pole
+  // closer to s than that bound is discarded. 0 = off. Range [0, 1).
+  double noise_lambda = 0.0;
+
+  // §6.2 sharp corners: with noise_lambda > 0, a sample failing the test
+  // loses both poles (not only the failing one), so that crust faces from
+  // the well-sampled sides extend and meet at the sharp edge.
+  bool sharp_corners = false;
+
+  // §7.1 intentional holes: when > 0, a crust face is omitted if its inner
+  // and outer polar balls intersect deeply (as deep_intersection_cos
+  // defines) and both radii exceed hole_factor times the local sample
+  // spacing. The crust then has boundary where the data has big holes.
+  double hole_factor = 0.0;
+
+  // §7.2 offset surface: every inner polar ball grows by offset and every
+  // outer one shrinks by it (negative = inward), balls with radius <= 0 are
+  // dropped, and the power diagram is recomputed with the same labels.
+  // Absolute length, in the units of the input.
+  double offset = 0.0;
+
+  // §7.3 medial axis simplification, when simplify_epsilon > 0: poles whose
+  // polar ball touches samples that are all within simplify_epsilon of each
+  // other are unstable and removed; then, largest balls first, a neighbour
+  // of the same label contained in the ball grown by simplify_delta is
+  // removed (recursively), and the power diagram of the remaining balls is
+  // recomputed keeping their labels. Absolute lengths; delta usually < eps.
+  double simplify_epsilon = 0.0;
+  double simplify_delta = 0.0;
+
   // Crust vertices closer than this (relative to the samples' bounding-box
   // diagonal) along a crust edge are one vertex: rounding splits a point
   // where many polar balls meet into several power vertices. Range [0, 1e-3].

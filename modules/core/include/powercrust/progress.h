@@ -11,10 +11,11 @@ enum class Phase {
   Poles,         // two poles per sample (§5.1)
   PowerDiagram,  // regular triangulation of the polar balls
   Labeling,      // inner/outer labeling (§5.2, Fig. 8)
+  Refinement,    // offset and simplification of the balls, new power diagram (§7.2, §7.3)
   Crust,         // power-diagram faces between inner and outer cells
   PowerShape,    // regular-triangulation simplices between inner poles
 };
-constexpr int kPhaseCount = 7;
+constexpr int kPhaseCount = 8;
 
 const char* phase_name(Phase phase);
 

@@ -24,6 +24,9 @@ struct Pole {
   // The weighting hid this ball: it has no cell in the power diagram. It is
   // still labeled (through its samples) but bounds no crust face.
   bool hidden = false;
+  // Not in the final power diagram: dropped by the offset (radius <= 0) or
+  // by medial axis simplification (§7.3). radius is then the last used.
+  bool removed = false;
 };
 
 // The power crust (§3.3): the power-diagram faces between inner and outer
@@ -55,6 +58,12 @@ struct Statistics {
   std::size_t inner_poles = 0;
   std::size_t outer_poles = 0;
   std::size_t power_cells = 0;         // finite regular-triangulation cells
+  std::size_t poles_discarded_noise = 0;   // §6.1 skinnyness test
+  std::size_t samples_without_poles = 0;   // §6.2 both poles discarded
+  std::size_t faces_omitted_holes = 0;     // §7.1
+  std::size_t balls_dropped_offset = 0;    // §7.2 radius <= 0
+  std::size_t poles_unstable = 0;          // §7.3 epsilon
+  std::size_t poles_redundant = 0;         // §7.3 delta
   std::size_t crust_vertices = 0;
   std::size_t crust_faces = 0;
   // Power-diagram faces dropped: unbounded (never, with consistent labels),
@@ -69,7 +78,7 @@ struct Statistics {
   std::size_t power_shape_vertices = 0;
   std::size_t power_shape_triangles = 0;
   std::size_t power_shape_edges = 0;
-  std::array<double, 7> phase_seconds{};  // indexed by Phase
+  std::array<double, 8> phase_seconds{};  // indexed by Phase
 };
 
 struct Result {

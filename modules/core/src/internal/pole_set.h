@@ -22,12 +22,19 @@ struct PoleSet {
   // The polar ball's Delaunay tetrahedron has a box corner as a vertex: the
   // labeling's starting evidence for "outer" (Fig. 8).
   std::vector<std::uint8_t> touches_box;
+  // The samples on each polar ball's surface: the four vertices of its
+  // Delaunay tetrahedron (kNoPole for a box corner).
+  std::vector<std::array<std::int32_t, 4>> ball_samples;
+  // Per sample: the distance to its nearest other sample.
+  std::vector<double> sample_spacing;
   // Per sample: its first and second pole (kNoPole where it has none).
   std::vector<std::array<std::int32_t, 2>> sample_poles;
   // Per pole, the samples that chose it (CSR, as in Result).
   std::vector<Index> sample_offsets;
   std::vector<Index> samples;
   std::size_t delaunay_cells = 0;
+  std::size_t discarded_by_noise_test = 0;  // Voronoi vertices no sample kept as a pole
+  std::size_t samples_without_poles = 0;
 
   std::size_t size() const { return centers.size(); }
 };

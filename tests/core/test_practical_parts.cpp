@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// §6 and §7 on inputs whose truth is known: noise, sharp corners, holes,
+// offsets, medial axis simplification.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <random>
+
+#include "powercrust/reconstruct.h"
+#include "powercrust/surface_check.h"
+#include "shapes.h"
+#include "surface_distance.h"
+
+namespace powercrust::test {
+namespace {
+
+std::vector<Point> with_noise(std::vector<Point> pts, double sigma, double outlier_fraction,
+                              unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0, sigma);
+  Eigen::AlignedBox3d box;
+  for (const Point& p : pts) box.extend(p);
+  for (Point& p : pts) p += Point(g(rng), g(rng), g(rng));
+  std::uniform_real_distribution<double> u(0, 1);
+  const std::size_t outliers = std::size_t(outlier_fraction * double(pts.size()));
+  for (std::size_t i = 0; i < outliers; ++i)
+    pts.push_back(box.min() + Point(u(rng), u(rng), u(rng)).cwiseProduct(box.sizes()));
+  return pts;
+}
+
+struct NoiseCase {
+  Shape (*shape)();
+  double sigma;      // fraction of the diagonal
+  double outliers;   // fraction of the samples
+  double tolerance;  // Hausdorff bound, fraction of the diagonal
+};
+
+class NoisyShape : public testing::TestWithParam<NoiseCase> {};
+
+TEST_P(NoisyShape, NoiseTestKeepsASolidNearTheSurface) {
+  const NoiseCase c = GetParam();
+  const Shape shape = c.shape();
+  const TriangleMesh reference = shape.reference();
+  const double diag = bbox_diagonal(reference.vertices);
+  const auto pts = with_noise(shape.sample(8000, Density::Uniform, 11), c.sigma * diag, c.outliers, 5);
+  Options o;
+  o.noise_lambda = 0.2;
+  const Result r = reconstruct(pts, o);
+  const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
+  EXPECT_TRUE(t.closed_oriented_manifold());
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_EQ(t.genus(), shape.genus);
+  const double with_test = hausdorff(r.crust, reference, 50000);
+  EXPECT_LT(with_test, c.tolerance * diag);
+  const Result plain = reconstruct(pts);
+  EXPECT_LE(with_test, hausdorff(plain.crust, reference, 50000));
+  std::printf("  %s sigma %.3f outliers %.2f: hausdorff %.4f (plain %.4f) of diagonal, %zu poles discarded\n",
+              shape.name.c_str(), c.sigma, c.outliers, with_test / diag,
+              hausdorff(plain.crust, reference, 50000) / diag, r.stats.poles_discarded_noise);
+}
+
+INSTANTIATE_TEST_SUITE_P(Noise, NoisyShape,
+                         testing::Values(NoiseCase{bumpy, 0.002, 0.0, 0.01},
+                                         NoiseCase{torus, 0.002, 0.0, 0.01}));
+
+TEST(Offset, InwardOffsetOfTheUnitSphereIsASphereOfRadius09) {
+  Options o;
+  o.offset = -0.1;
+  const Result r = reconstruct(sphere().sample(6000, Density::Uniform, 2), o);
+  const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
+  EXPECT_TRUE(t.closed_oriented_manifold());
+  for (const Point& v : r.crust.vertices) ASSERT_NEAR(v.norm(), 0.9, 0.009);
+}
+
+TEST(Offset, OffsetTorusStaysGenusOne) {
+  for (double offset : {-0.05, 0.05}) {
+    Options o;
+    o.offset = offset;
+    const Result r = reconstruct(torus().sample(5000, Density::Uniform, 2), o);
+    const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
+    EXPECT_TRUE(t.closed_oriented_manifold()) << offset;
+    EXPECT_EQ(t.genus(), 1) << offset;
+    for (const Point& v : r.crust.vertices)
+      ASSERT_NEAR(std::hypot(std::hypot(v.x(), v.y()) - 1, v.z()), 0.3 + offset, 0.02) << offset;
+  }
+}
+
+int boundary_loops(const Crust& crust) {
+  // Count boundary edges' connected loops via a vertex-successor map.
+  std::map<std::pair<Index, Index>, int> directed;
+  for (std::size_t f = 0; f < crust.faces.size(); ++f) {
+    const Index* c = crust.faces.begin(f);
+    const std::uint32_t n = crust.faces.degree(f);
+    for (std::uint32_t k = 0; k < n; ++k) directed[{c[k], c[(k + 1) % n]}]++;
+  }
+  std::map<Index, Index> next;
+  for (const auto& [e, count] : directed)
+    if (!directed.count({e.second, e.first})) next[e.first] = e.second;
+  int loops = 0;
+  while (!next.empty()) {
+    Index start = next.begin()->first, v = start;
+    do {
+      auto it = next.find(v);
+      if (it == next.end()) break;
+      v = it->second;
+      next.erase(it);
+    } while (v != start);
+    ++loops;
+  }
+  return loops;
+}
+
+TEST(Holes, SphereWithAMissingCapHasOneBoundaryLoop) {
+  std::vector<Point> pts;
+  for (const Point& p : sphere().sample(8000, Density::Uniform, 8))
+    if (p.z() < 0.6) pts.push_back(p);
+  const Result closed = reconstruct(pts);
+  EXPECT_TRUE(check_surface(closed.crust.faces, closed.crust.vertices.size()).closed_oriented_manifold());
+  Options o;
+  o.hole_factor = 4.0;
+  const Result open = reconstruct(pts, o);
+  const SurfaceTopology t = check_surface(open.crust.faces, open.crust.vertices.size());
+  EXPECT_TRUE(t.manifold());
+  EXPECT_TRUE(t.oriented());
+  EXPECT_GT(t.boundary_edges, 0u);
+  EXPECT_EQ(boundary_loops(open.crust), 1);
+  std::printf("  holes: %zu faces omitted, %zu boundary edges\n", open.stats.faces_omitted_holes,
+              t.boundary_edges);
+}
+
+}  // namespace
+}  // namespace powercrust::test
+
+namespace powercrust::test {
+namespace {
+
+TEST(Simplification, RemovesMostOfTheMedialAxisAndKeepsASolid) {
+  const auto pts = bumpy().sample(8000, Density::Uniform, 3);
+  const Result full = reconstruct(pts);
+  Options o;
+  o.simplify_epsilon = 0.1;
+  o.simplify_delta = 0.02;
+  const Result simple = reconstruct(pts, o);
+  std::printf("  simplification: %zu -> %zu power shape triangles, %zu unstable, %zu redundant\n",
+              full.power_shape.triangles.size(), simple.power_shape.triangles.size(),
+              simple.stats.poles_unstable, simple.stats.poles_redundant);
+  EXPECT_TRUE(check_surface(simple.crust.faces, simple.crust.vertices.size()).closed_oriented_manifold());
+  EXPECT_GT(simple.stats.poles_unstable + simple.stats.poles_redundant, 0u);
+  EXPECT_LT(simple.power_shape.triangles.size() * 20, full.power_shape.triangles.size());
+}
+
+}  // namespace
+}  // namespace powercrust::test
