@@ -22,7 +22,7 @@ bool is_hole_face(const Point& c_in, double r_in, double spacing_in, const Point
                   double r_out, double spacing_out, const Options& o) {
   const double d2 = (c_in - c_out).squaredNorm();
   const double w = (r_in * r_in + r_out * r_out - d2) / (2 * r_in * r_out);
-  return w > o.deep_intersection_cos && r_in > o.hole_factor * spacing_in &&
+  return w > o.hole_intersection_cos && r_in > o.hole_factor * spacing_in &&
          r_out > o.hole_factor * spacing_out;
 }
 

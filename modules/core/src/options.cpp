@@ -20,6 +20,9 @@ void validate(const Options& o) {
     throw Error("sharp corners need the noise test: give a lambda > 0");
   if (!(o.hole_factor >= 0.0) || !std::isfinite(o.hole_factor))
     throw Error("hole factor must be a finite number >= 0, got " + std::to_string(o.hole_factor));
+  if (!(o.hole_intersection_cos > -1.0 && o.hole_intersection_cos < 1.0))
+    throw Error("hole intersection cosine must be in (-1, 1), got " +
+                std::to_string(o.hole_intersection_cos));
   if (!std::isfinite(o.offset)) throw Error("offset must be finite");
   if (!(o.simplify_epsilon >= 0.0 && o.simplify_delta >= 0.0) ||
       !std::isfinite(o.simplify_epsilon) || !std::isfinite(o.simplify_delta))
