@@ -40,8 +40,8 @@ void add_arguments(CLI::App& cli, Arguments& a) {
 
 int run(const Arguments& a) {
   namespace pm = powercrust::mesh;
-  pm::require_mesh_extension(a.output);
-  if (!a.medial_axis.empty()) pm::require_mesh_extension(a.medial_axis);
+  pm::check_mesh_output(a.output);
+  if (!a.medial_axis.empty()) pm::check_mesh_output(a.medial_axis);
   powercrust::app::TerminalProgress progress(a.quiet);
 
   pm::ReadOptions read;

@@ -18,6 +18,7 @@ add_library(scan2solid_pipeline STATIC
   scan_merge.cpp
   pipeline.cpp
   summary.cpp
+  summary_json.cpp
   # PCL
   ply_points_pcl.cpp
   scan_surface.cpp
@@ -32,11 +33,8 @@ target_link_libraries(scan2solid_pipeline PUBLIC PowerCrust::core Eigen3::Eigen 
 
 # The app needs the mesh module (point-file reading, mesh writing).
 if(TARGET powercrust_mesh)
-  add_executable(scan2solid main.cpp cli.cpp)
-  target_link_libraries(scan2solid PRIVATE scan2solid_pipeline PowerCrust::mesh)
-  if(TARGET CLI11::CLI11)
-    target_link_libraries(scan2solid PRIVATE CLI11::CLI11)
-  endif()
+  add_executable(scan2solid main.cpp cli.cpp plan.cpp scan_progress.cpp output_files.cpp)
+  target_link_libraries(scan2solid PRIVATE scan2solid_pipeline powercrust_app_common PowerCrust::mesh)
   # Fallback for finding datasets/ when the binary is not in <build>/bin.
   target_compile_definitions(scan2solid PRIVATE SCAN2SOLID_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets")
   install(TARGETS scan2solid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

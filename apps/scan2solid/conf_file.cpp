@@ -68,8 +68,8 @@ ConfFile read_conf_file(const std::string& path) {
   ConfFile conf = parse_conf(in, name, p.parent_path().string());
   for (const ConfScan& scan : conf.scans) {
     if (!fs::is_regular_file(scan.path))
-      throw powercrust::Error(name + ":" + std::to_string(scan.line) + ": scan file '" +
-                              scan.file + "' not found (" + scan.path + ")");
+      throw powercrust::Error(name + ":" + std::to_string(scan.line) + ": scan file '" + scan.file +
+                              "' not found (" + scan.path + ")");
   }
   return conf;
 }

@@ -20,9 +20,9 @@ struct IcpSettings {
 };
 
 struct IcpOutcome {
-  Pose pose;                 // new pose of the aligned scan
+  Pose pose;  // new pose of the aligned scan
   int iterations = 0;
-  std::size_t matches = 0;   // in the last iteration
+  std::size_t matches = 0;  // in the last iteration
 };
 
 // Aligns scan `source` (its `samples`) to the scans `targets`, which stay

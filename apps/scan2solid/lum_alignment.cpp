@@ -10,6 +10,10 @@ namespace {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
+pcl::PointXYZ to_pcl(const Point& p) {
+  return pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z()));
+}
+
 // The scan's samples where they are now. LUM then estimates small
 // corrections around the identity: its Euler-angle poses would be singular
 // near the scans' large turns (90 degrees about one axis) otherwise.
@@ -18,25 +22,44 @@ Cloud::Ptr world_cloud(const ScanGeometry& scans, std::size_t s) {
   const ScanSurface& surface = scans.surfaces[s];
   cloud->reserve(surface.size());
   for (std::size_t i = 0; i < surface.size(); ++i) {
-    const Point p = scans.poses[s] * surface.point(i);
-    cloud->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
+    cloud->push_back(to_pcl(scans.poses[s] * surface.point(i)));
   }
   return cloud;
 }
 
-pcl::CorrespondencesPtr correspondences(const ScanPair& pair) {
+// LUM minimises point-to-point distances. Pairing a sample with the nearest
+// sample of the other scan would then also pull every pair together along
+// the surface (the scans sample it at different places). So a sample is
+// paired with its FOOT on the other scan's tangent plane, appended to that
+// scan's cloud (it moves with that scan): the offset is purely along the
+// normal, as in point-to-plane ICP. LUM's edge first -> second wants the
+// query in `first`'s cloud and the match in `second`'s.
+pcl::CorrespondencesPtr foot_correspondences(const ScanPair& pair, Cloud& first, Cloud& second) {
   pcl::CorrespondencesPtr out(new pcl::Correspondences);
-  for (const Match& m : pair.matches)
-    out->emplace_back(int(m.source_index), int(m.target_index), float((m.source - m.target).squaredNorm()));
+  const auto foot = [](const Match& m) {
+    return m.target + m.normal * m.normal.dot(m.source - m.target);
+  };
+  for (const Match& m : pair.forward) {
+    out->emplace_back(int(m.source_index), int(second.size()),
+                      float((m.source - foot(m)).squaredNorm()));
+    second.push_back(to_pcl(foot(m)));
+  }
+  for (const Match& m : pair.backward) {
+    out->emplace_back(int(first.size()), int(m.source_index),
+                      float((m.source - foot(m)).squaredNorm()));
+    first.push_back(to_pcl(foot(m)));
+  }
   return out;
 }
 
 // LUM needs a connected graph (its normal equations are singular otherwise):
 // keep the scans reachable from the anchor, the anchor first (LUM fixes
 // vertex 0).
-std::vector<std::size_t> reachable(std::size_t n, const std::vector<ScanPair>& pairs, std::size_t anchor) {
+std::vector<std::size_t> reachable(std::size_t n, const std::vector<ScanPair>& pairs,
+                                   std::size_t anchor) {
   OverlapGraph graph(n);
-  for (const ScanPair& p : pairs) graph[p.source].push_back(p.target), graph[p.target].push_back(p.source);
+  for (const ScanPair& p : pairs)
+    graph[p.first].push_back(p.second), graph[p.second].push_back(p.first);
   std::vector<std::size_t> out;
   std::vector<bool> seen(n, false);
   out.push_back(anchor), seen[anchor] = true;
@@ -55,14 +78,23 @@ std::vector<Pose> lum_corrections(const ScanGeometry& scans, const std::vector<S
   const std::vector<std::size_t> scan_of = reachable(n, pairs, anchor);
   if (scan_of.size() < 2) return corrections;
   std::vector<int> vertex_of(n, -1);
-  pcl::registration::LUM<pcl::PointXYZ> lum;
+  std::vector<Cloud::Ptr> clouds;
   for (std::size_t v = 0; v < scan_of.size(); ++v) {
     vertex_of[scan_of[v]] = int(v);
-    lum.addPointCloud(world_cloud(scans, scan_of[v]));
+    clouds.push_back(world_cloud(scans, scan_of[v]));
   }
-  for (const ScanPair& p : pairs)
-    if (vertex_of[p.source] >= 0 && p.matches.size() >= 3)
-      lum.setCorrespondences(vertex_of[p.source], vertex_of[p.target], correspondences(p));
+  // Correspondences first: they append the foot points to the clouds.
+  std::vector<std::pair<std::pair<int, int>, pcl::CorrespondencesPtr>> edges;
+  for (const ScanPair& p : pairs) {
+    if (vertex_of[p.first] < 0 || p.forward.size() + p.backward.size() < 3) continue;
+    const int a = vertex_of[p.first], b = vertex_of[p.second];
+    edges.push_back(
+        {{a, b}, foot_correspondences(p, *clouds[std::size_t(a)], *clouds[std::size_t(b)])});
+  }
+  pcl::registration::LUM<pcl::PointXYZ> lum;
+  for (const Cloud::Ptr& cloud : clouds) lum.addPointCloud(cloud);
+  for (const auto& [vertices, corrs] : edges)
+    lum.setCorrespondences(vertices.first, vertices.second, corrs);
   lum.setMaxIterations(iterations);
   lum.compute();
   for (std::size_t v = 1; v < scan_of.size(); ++v)

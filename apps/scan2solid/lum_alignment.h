@@ -9,8 +9,9 @@ namespace scan2solid {
 
 // Point pairs between two scans: the graph edges of a global alignment.
 struct ScanPair {
-  std::size_t source = 0, target = 0;
-  std::vector<Match> matches;  // source samples -> target samples
+  std::size_t first = 0, second = 0;
+  std::vector<Match> forward;   // samples of `first` -> nearest in `second`
+  std::vector<Match> backward;  // samples of `second` -> nearest in `first`
 };
 
 // One solve of Lu & Milios' global registration (pcl::registration::LUM) over

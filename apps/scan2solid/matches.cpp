@@ -30,8 +30,10 @@ std::vector<Match> find_matches(const ScanGeometry& scans, std::size_t source,
     double best = max_squared;
     std::size_t best_target = targets.size(), best_index = 0;
     for (std::size_t k = 0; k < targets.size(); ++k) {
-      const auto hit = scans.surfaces[targets[k]].nearest(to_target[k] * from.point(i));
-      if (hit.squared_distance < best) best = hit.squared_distance, best_target = k, best_index = hit.index;
+      const auto hit =
+          scans.surfaces[targets[k]].nearest(to_target[k] * from.point(i), std::sqrt(best));
+      if (hit.found && hit.squared_distance < best)
+        best = hit.squared_distance, best_target = k, best_index = hit.index;
     }
     if (best_target == targets.size()) continue;
     const std::size_t t = targets[best_target];

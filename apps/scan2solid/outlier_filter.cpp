@@ -8,13 +8,15 @@
 
 namespace scan2solid {
 
-std::vector<Point> remove_outliers(const std::vector<Point>& points, const OutlierOptions& options) {
+std::vector<Point> remove_outliers(const std::vector<Point>& points,
+                                   const OutlierOptions& options) {
   if (options.k < 1 || !(options.std_multiplier > 0))
     throw powercrust::Error("outlier filter needs k >= 1 and a positive std multiplier");
   if (points.size() <= std::size_t(options.k)) return points;
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   cloud->reserve(points.size());
-  for (const Point& p : points) cloud->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
+  for (const Point& p : points)
+    cloud->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
   pcl::StatisticalOutlierRemoval<pcl::PointXYZ> filter;
   filter.setInputCloud(cloud);
   filter.setMeanK(options.k);

@@ -18,6 +18,7 @@ struct OutlierOptions {
 };
 
 // The points that pass (order kept). Fewer than k+1 points pass unchanged.
-std::vector<Point> remove_outliers(const std::vector<Point>& points, const OutlierOptions& options = {});
+std::vector<Point> remove_outliers(const std::vector<Point>& points,
+                                   const OutlierOptions& options = {});
 
 }  // namespace scan2solid

@@ -6,7 +6,8 @@
 
 namespace scan2solid {
 
-OverlapGraph find_overlaps(const ScanGeometry& scans, const std::vector<std::vector<std::size_t>>& samples,
+OverlapGraph find_overlaps(const ScanGeometry& scans,
+                           const std::vector<std::vector<std::size_t>>& samples,
                            const MatchRule& rule, double min_fraction) {
   const std::size_t n = scans.surfaces.size();
   OverlapGraph graph(n);

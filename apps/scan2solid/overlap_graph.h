@@ -12,7 +12,8 @@ namespace scan2solid {
 // the other within `rule`. Symmetric.
 using OverlapGraph = std::vector<std::vector<std::size_t>>;
 
-OverlapGraph find_overlaps(const ScanGeometry& scans, const std::vector<std::vector<std::size_t>>& samples,
+OverlapGraph find_overlaps(const ScanGeometry& scans,
+                           const std::vector<std::vector<std::size_t>>& samples,
                            const MatchRule& rule, double min_fraction);
 
 // The scans in breadth-first order from `anchor`, then any scans the anchor

@@ -13,7 +13,8 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void filter_scans(std::vector<Scan>& scans, const PipelineOptions& o, const StageProgress& progress) {
+void filter_scans(std::vector<Scan>& scans, const PipelineOptions& o,
+                  const StageProgress& progress) {
   report(progress, Stage::Filtering, 0, scans.size());
   for (std::size_t s = 0; s < scans.size(); ++s) {
     if (o.filter) scans[s].points = remove_outliers(scans[s].points, o.outliers);
@@ -21,7 +22,8 @@ void filter_scans(std::vector<Scan>& scans, const PipelineOptions& o, const Stag
   }
 }
 
-std::vector<Point> merge_scans(const std::vector<Scan>& scans, double leaf, const StageProgress& progress) {
+std::vector<Point> merge_scans(const std::vector<Scan>& scans, double leaf,
+                               const StageProgress& progress) {
   report(progress, Stage::Merging, 0, 2);
   std::vector<Point> all;
   for (const Scan& scan : scans) {
@@ -36,7 +38,8 @@ std::vector<Point> merge_scans(const std::vector<Scan>& scans, double leaf, cons
 
 }  // namespace
 
-PipelineResult process_scans(std::vector<Scan> scans, const PipelineOptions& o, const StageProgress& progress) {
+PipelineResult process_scans(std::vector<Scan> scans, const PipelineOptions& o,
+                             const StageProgress& progress) {
   if (scans.empty()) throw powercrust::Error("no scans");
   PipelineResult result;
   PipelineReport& r = result.report;
@@ -64,12 +67,14 @@ PipelineResult process_scans(std::vector<Scan> scans, const PipelineOptions& o, 
   return result;
 }
 
-PipelineResult run_pipeline(const PipelineInput& input, const PointReader& reader, const PipelineOptions& o,
-                            const StageProgress& progress) {
+PipelineResult run_pipeline(const PipelineInput& input, const PointReader& reader,
+                            const PipelineOptions& o, const StageProgress& progress) {
   if (input.conf.empty() == input.point_files.empty())
     throw powercrust::Error("give either one .conf file or point files");
   const auto start = std::chrono::steady_clock::now();
-  const auto step = [&](std::size_t done, std::size_t total) { report(progress, Stage::Reading, done, total); };
+  const auto step = [&](std::size_t done, std::size_t total) {
+    report(progress, Stage::Reading, done, total);
+  };
   std::vector<std::string> notes;
   std::vector<Scan> scans;
   report(progress, Stage::Reading, 0, 1);

@@ -33,8 +33,8 @@ struct ScanSummary {
 struct PipelineReport {
   std::vector<ScanSummary> scans;
   std::vector<std::string> notes;
-  double spacing = 0;         // median sample spacing within a scan
-  double leaf = 0;            // merge leaf used
+  double spacing = 0;  // median sample spacing within a scan
+  double leaf = 0;     // merge leaf used
   std::size_t points_read = 0, points_kept = 0, points_merged = 0;
   double merged_spacing = 0;  // median nearest-neighbour spacing of the output
   std::array<double, kStageCount> stage_seconds{};
@@ -56,7 +56,8 @@ struct PipelineInput {
 // Reads the scans (through `reader`) and runs process_scans. Conf notes
 // (ignored lines) go to the report's notes.
 PipelineResult run_pipeline(const PipelineInput& input, const PointReader& reader,
-                            const PipelineOptions& options = {}, const StageProgress& progress = {});
+                            const PipelineOptions& options = {},
+                            const StageProgress& progress = {});
 
 // The pipeline on scans already read.
 PipelineResult process_scans(std::vector<Scan> scans, const PipelineOptions& options = {},

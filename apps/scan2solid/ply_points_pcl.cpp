@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The PCL-based PLY reader (kept alone: PCL's io headers are slow to compile).
-#include <cmath>
-#include <filesystem>
-
 #include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
+
+#include <cmath>
+#include <filesystem>
 
 #include "powercrust/error.h"
 #include "scan.h"
@@ -20,7 +20,8 @@ std::vector<Point> read_ply_points(const std::string& path) {
   std::vector<Point> points;
   points.reserve(cloud.size());
   for (const auto& p : cloud)
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) points.emplace_back(p.x, p.y, p.z);
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
+      points.emplace_back(p.x, p.y, p.z);
   return points;
 }
 

@@ -36,7 +36,8 @@ Pose point_to_plane_step(const std::vector<Match>& matches) {
   const Eigen::Matrix<double, 6, 1> x = solver.solve(b);
   const Eigen::Vector3d omega = x.head<3>();
   Pose step = Pose::Identity();
-  if (omega.norm() > 0) step.linear() = Eigen::AngleAxisd(omega.norm(), omega.normalized()).toRotationMatrix();
+  if (omega.norm() > 0)
+    step.linear() = Eigen::AngleAxisd(omega.norm(), omega.normalized()).toRotationMatrix();
   // Rotate about c, then translate: p -> R (p - c) + c + t.
   step.translation() = c - step.linear() * c + x.tail<3>();
   return step;

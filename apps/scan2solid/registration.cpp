@@ -38,6 +38,8 @@ class StageTimer {
 void build_surfaces(Workspace& w, const std::vector<Scan>& scans, const RegistrationOptions& o,
                     const StageProgress& progress) {
   for (const Scan& scan : scans) {
+    if (scan.points.size() < 3)
+      throw powercrust::Error(scan.name + ": fewer than 3 points left to register");
     w.surfaces.emplace_back(scan.points, o.normal_neighbours);
     w.poses.push_back(scan.pose);
     const std::size_t n = scan.points.size();
@@ -60,8 +62,9 @@ void set_distances(Workspace& w, const RegistrationOptions& o, double spacing) {
 void measure(const Workspace& w, std::vector<ScanAlignment>& out, bool before) {
   for (std::size_t s = 0; s < w.surfaces.size(); ++s) {
     const auto& samples = w.residual_samples[s];
-    const auto matches = w.graph[s].empty() ? std::vector<Match>{}
-                                            : find_matches(w.geometry(), s, samples, w.graph[s], w.overlap);
+    const auto matches = w.graph[s].empty()
+                             ? std::vector<Match>{}
+                             : find_matches(w.geometry(), s, samples, w.graph[s], w.overlap);
     const double residual = median_plane_distance(matches);
     const double fraction = samples.empty() ? 0 : double(matches.size()) / double(samples.size());
     (before ? out[s].residual_before : out[s].residual_after) = residual;
@@ -79,13 +82,14 @@ double icp_sweep(Workspace& w, const StageProgress& progress, Stage stage) {
       const Pose before = w.poses[s];
       w.poses[s] = align_scan(w.geometry(), s, w.icp_samples[s], w.graph[s], w.icp).pose;
       for (std::size_t i : w.icp_samples[s])
-        largest = std::max(largest, (w.poses[s] * w.surfaces[s].point(i) - before * w.surfaces[s].point(i)).norm());
+        largest = std::max(
+            largest,
+            (w.poses[s] * w.surfaces[s].point(i) - before * w.surfaces[s].point(i)).norm());
     }
     if (stage == Stage::Pairwise) report(progress, stage, k, w.order.size() - 1);
   }
   return largest;
 }
-
 
 // The point pairs of every overlapping pair of scans (both directions in one
 // edge: LUM wants one edge per pair), where the scans are now.
@@ -94,18 +98,18 @@ std::vector<ScanPair> overlap_pairs(const Workspace& w) {
   for (std::size_t i = 0; i < w.surfaces.size(); ++i) {
     for (std::size_t j : w.graph[i]) {
       if (j < i) continue;
-      ScanPair pair{i, j, find_matches(w.geometry(), i, w.icp_samples[i], {j}, w.overlap)};
-      for (const Match& m : find_matches(w.geometry(), j, w.icp_samples[j], {i}, w.overlap))
-        pair.matches.push_back({m.target, m.source, m.normal, m.target_index, j, m.source_index});
-      pairs.push_back(std::move(pair));
+      pairs.push_back({i, j, find_matches(w.geometry(), i, w.icp_samples[i], {j}, w.overlap),
+                       find_matches(w.geometry(), j, w.icp_samples[j], {i}, w.overlap)});
     }
   }
   return pairs;
 }
 
-void lum_rounds(Workspace& w, const RegistrationOptions& o, const StageProgress& progress, std::size_t anchor) {
+void lum_rounds(Workspace& w, const RegistrationOptions& o, const StageProgress& progress,
+                std::size_t anchor) {
   for (int round = 1; round <= o.global_rounds; ++round) {
-    const auto corrections = lum_corrections(w.geometry(), overlap_pairs(w), anchor, o.lum_iterations);
+    const auto corrections =
+        lum_corrections(w.geometry(), overlap_pairs(w), anchor, o.lum_iterations);
     for (std::size_t s = 0; s < w.poses.size(); ++s) w.poses[s] = corrections[s] * w.poses[s];
     report(progress, Stage::Global, std::size_t(round), std::size_t(o.global_rounds));
   }
@@ -113,11 +117,12 @@ void lum_rounds(Workspace& w, const RegistrationOptions& o, const StageProgress&
 
 void sweep_rounds(Workspace& w, const RegistrationOptions& o, const StageProgress& progress) {
   for (int round = 1; round <= o.global_rounds; ++round) {
-    const double moved = icp_sweep(w, progress, Stage::Global);
-    report(progress, Stage::Global, std::size_t(round), std::size_t(o.global_rounds));
-    if (moved < w.icp.min_motion) break;  // settled: further rounds change nothing
+    const bool settled = icp_sweep(w, progress, Stage::Global) < w.icp.min_motion;
+    // Settled: further rounds would change nothing, so the stage is done.
+    report(progress, Stage::Global, settled ? std::size_t(o.global_rounds) : std::size_t(round),
+           std::size_t(o.global_rounds));
+    if (settled) break;
   }
-  report(progress, Stage::Global, std::size_t(o.global_rounds), std::size_t(o.global_rounds));
 }
 
 double largest_motion(const Workspace& w, const Scan& scan, std::size_t s) {
@@ -134,10 +139,35 @@ void refine(Workspace& w, const RegistrationOptions& o, const StageProgress& pro
     report(progress, Stage::Pairwise, 0, w.order.size() - 1);
     icp_sweep(w, progress, Stage::Pairwise);
   }
+  if (o.global == GlobalMethod::None || o.global_rounds < 1) return;
   StageTimer timer(r.stage_seconds[int(Stage::Global)]);
   report(progress, Stage::Global, 0, std::size_t(o.global_rounds));
   if (o.global == GlobalMethod::Lum) lum_rounds(w, o, progress, o.anchor);
   if (o.global == GlobalMethod::Rounds) sweep_rounds(w, o, progress);
+}
+
+// Trees, normals, the sample spacing and the distances derived from it, and
+// which scans overlap.
+void prepare(Workspace& w, const std::vector<Scan>& scans, const RegistrationOptions& o,
+             const StageProgress& progress, RegistrationReport& r) {
+  StageTimer timer(r.stage_seconds[int(Stage::Surfaces)]);
+  report(progress, Stage::Surfaces, 0, scans.size());
+  build_surfaces(w, scans, o, progress);
+  r.spacing = median_sample_spacing(w.surfaces);
+  set_distances(w, o, r.spacing);
+  const MatchRule near{o.neighbour_gate * r.spacing, o.min_normal_cos};
+  w.graph = find_overlaps(w.geometry(), w.icp_samples, near, o.min_overlap);
+  w.order = breadth_first_order(w.graph, o.anchor);
+  if (scans.size() > 1 && !connected(w.graph, o.anchor))
+    r.notes.push_back("some scans overlap no scan connected to the anchor " + scans[o.anchor].name);
+}
+
+void timed_measure(const Workspace& w, RegistrationReport& r, Stage stage,
+                   const StageProgress& progress) {
+  StageTimer timer(r.stage_seconds[int(stage)]);
+  report(progress, stage, 0, 1);
+  measure(w, r.scans, stage == Stage::ResidualsBefore);
+  report(progress, stage, 1, 1);
 }
 
 }  // namespace
@@ -149,32 +179,18 @@ RegistrationReport register_scans(std::vector<Scan>& scans, const RegistrationOp
   RegistrationReport r;
   r.scans.resize(scans.size());
   Workspace w;
-  {
-    StageTimer timer(r.stage_seconds[int(Stage::Surfaces)]);
-    report(progress, Stage::Surfaces, 0, scans.size());
-    build_surfaces(w, scans, o, progress);
-    r.spacing = median_sample_spacing(w.surfaces);
-    set_distances(w, o, r.spacing);
-    // Neighbours are found with the wide start gate: a scan that is a few
-    // millimetres off still finds the scans it should meet.
-    w.graph = find_overlaps(w.geometry(), w.icp_samples, {w.icp.start_distance, o.min_normal_cos}, o.min_overlap);
-    w.order = breadth_first_order(w.graph, o.anchor);
-  }
-  if (scans.size() > 1 && !connected(w.graph, o.anchor))
-    r.notes.push_back("some scans overlap no scan connected to the anchor " + scans[o.anchor].name);
-  {
-    StageTimer timer(r.stage_seconds[int(Stage::Residuals)]);
-    measure(w, r.scans, true);
-  }
-  if (o.refine && scans.size() > 1) refine(w, o, progress, r);
-  StageTimer timer(r.stage_seconds[int(Stage::Residuals)]);
-  measure(w, r.scans, false);
+  prepare(w, scans, o, progress, r);
+  timed_measure(w, r, Stage::ResidualsBefore, progress);
+  const bool refined = o.refine && scans.size() > 1;
+  if (refined) refine(w, o, progress, r);
+  if (refined) timed_measure(w, r, Stage::ResidualsAfter, progress);
   for (std::size_t s = 0; s < scans.size(); ++s) {
-    r.scans[s].neighbours = w.graph[s];
-    r.scans[s].moved = largest_motion(w, scans[s], s);
+    ScanAlignment& a = r.scans[s];
+    if (!refined) a.residual_after = a.residual_before, a.overlap_after = a.overlap_before;
+    a.neighbours = w.graph[s];
+    a.moved = largest_motion(w, scans[s], s);
     scans[s].pose = w.poses[s];
   }
-  report(progress, Stage::Residuals, 1, 1);
   return r;
 }
 

@@ -22,18 +22,22 @@ enum class GlobalMethod {
 // Distances are multiples of the scans' measured sample spacing, so the
 // defaults hold for any unit and scanner resolution.
 struct RegistrationOptions {
-  bool refine = true;                 // false: only measure the residuals
-  std::size_t anchor = 0;             // this scan keeps its pose
-  int icp_iterations = 30;            // per ICP run
-  std::size_t icp_samples = 2000;     // samples per scan that ICP moves
+  bool refine = true;                   // false: only measure the residuals
+  std::size_t anchor = 0;               // this scan keeps its pose
+  int icp_iterations = 30;              // per ICP run
+  std::size_t icp_samples = 2000;       // samples per scan that ICP moves
   std::size_t residual_samples = 6000;  // samples per scan for the residuals
-  double start_gate = 25;             // first ICP match distance, x spacing
-  double overlap_gate = 4;            // overlap / final match distance, x spacing
-  double min_overlap = 0.05;          // fraction of samples making two scans neighbours
-  double min_normal_cos = 0.5;        // matched normals within 60 degrees
+  double start_gate = 16;               // first ICP match distance, x spacing
+  double overlap_gate = 4;              // overlap / final match distance, x spacing
+  // Two scans are neighbours when this fraction of one's samples lies within
+  // neighbour_gate x spacing of the other (wider than overlap_gate, so that
+  // a scan a few millimetres off still finds its neighbours).
+  double neighbour_gate = 8;
+  double min_overlap = 0.1;
+  double min_normal_cos = 0.5;  // matched normals within 60 degrees
   GlobalMethod global = GlobalMethod::Lum;
   int global_rounds = 3;
-  int lum_iterations = 5;             // LUM solves per round
+  int lum_iterations = 5;  // LUM solves per round
   int normal_neighbours = 16;
 };
 

@@ -46,7 +46,8 @@ std::vector<Point> voxel_merge(const std::vector<Point>& points, double leaf) {
   std::vector<const Cell*> order;
   order.reserve(cells.size());
   for (const auto& entry : cells) order.push_back(&entry.second);
-  std::sort(order.begin(), order.end(), [](const Cell* a, const Cell* b) { return a->first < b->first; });
+  std::sort(order.begin(), order.end(),
+            [](const Cell* a, const Cell* b) { return a->first < b->first; });
   std::vector<Point> out;
   out.reserve(order.size());
   for (const Cell* cell : order) out.push_back(cell->sum / double(cell->count));

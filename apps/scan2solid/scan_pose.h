@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-#include <vector>
-
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "powercrust/result.h"
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "scan_surface.h"
 
-#include <algorithm>
-
 #include <pcl/features/normal_3d.h>
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
+
+#include <algorithm>
 
 #include "powercrust/error.h"
 
@@ -44,6 +44,7 @@ ScanSurface::ScanSurface(const std::vector<Point>& points, int normal_neighbours
   for (const Point& p : points_)
     tree_->cloud->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
   tree_->search->setInputCloud(tree_->cloud);
+  for (const Point& p : points_) box_.extend(p);
   normals_ = estimate_normals(tree_->cloud, tree_->search, normal_neighbours);
 }
 
@@ -51,14 +52,17 @@ ScanSurface::~ScanSurface() = default;
 ScanSurface::ScanSurface(ScanSurface&&) noexcept = default;
 ScanSurface& ScanSurface::operator=(ScanSurface&&) noexcept = default;
 
-ScanSurface::Nearest ScanSurface::nearest(const Point& q) const {
+ScanSurface::Nearest ScanSurface::nearest(const Point& q, double max_distance) const {
+  if (box_.exteriorDistance(q) >= max_distance) return {};
   const pcl::PointXYZ query(float(q.x()), float(q.y()), float(q.z()));
-  pcl::Indices index(1);
-  std::vector<float> squared(1);
-  tree_->search->nearestKSearch(query, 1, index, squared);
+  thread_local pcl::Indices index;
+  thread_local std::vector<float> squared;
+  // A radius search with one result is a nearest search that prunes by
+  // max_distance: much faster than an unbounded one for far queries.
+  if (tree_->search->radiusSearch(query, max_distance, index, squared, 1) == 0) return {};
   // The float tree finds the sample; the distance is recomputed in double.
   const std::size_t i = static_cast<std::size_t>(index[0]);
-  return {i, (points_[i] - q).squaredNorm()};
+  return {true, i, (points_[i] - q).squaredNorm()};
 }
 
 double ScanSurface::spacing_at(std::size_t i) const {

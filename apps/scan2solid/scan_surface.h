@@ -25,12 +25,15 @@ class ScanSurface {
   // Unoriented (sign arbitrary): only used as a plane, |n . d|.
   const Eigen::Vector3d& normal(std::size_t i) const { return normals_[i]; }
 
-  // Index of the sample nearest to q (scan frame) and its squared distance.
+  // The sample nearest to q (scan frame) if one is closer than
+  // max_distance; found = false otherwise. Far queries (the scan's other
+  // side) are rejected quickly by the bounding box and the radius bound.
   struct Nearest {
+    bool found = false;
     std::size_t index = 0;
     double squared_distance = 0;
   };
-  Nearest nearest(const Point& q) const;
+  Nearest nearest(const Point& q, double max_distance) const;
   // Distance from sample i to its nearest other sample.
   double spacing_at(std::size_t i) const;
 
@@ -38,6 +41,7 @@ class ScanSurface {
   struct Tree;
   std::vector<Point> points_;
   std::vector<Eigen::Vector3d> normals_;
+  Eigen::AlignedBox3d box_;
   std::unique_ptr<Tree> tree_;
 };
 

@@ -5,13 +5,22 @@ namespace scan2solid {
 
 const char* stage_name(Stage stage) {
   switch (stage) {
-    case Stage::Reading: return "reading";
-    case Stage::Filtering: return "filtering";
-    case Stage::Surfaces: return "normals";
-    case Stage::Pairwise: return "pairwise ICP";
-    case Stage::Global: return "global alignment";
-    case Stage::Residuals: return "residuals";
-    case Stage::Merging: return "merging";
+    case Stage::Reading:
+      return "reading";
+    case Stage::Filtering:
+      return "filtering";
+    case Stage::Surfaces:
+      return "normals";
+    case Stage::Pairwise:
+      return "pairwise ICP";
+    case Stage::Global:
+      return "global alignment";
+    case Stage::ResidualsBefore:
+      return "residuals before";
+    case Stage::ResidualsAfter:
+      return "residuals after";
+    case Stage::Merging:
+      return "merging";
   }
   return "?";
 }

@@ -7,15 +7,16 @@ namespace scan2solid {
 
 // The steps of the scan pipeline, in the order they run.
 enum class Stage {
-  Reading,    // reading the scan files
-  Filtering,  // statistical outlier removal, per scan
-  Surfaces,   // k-d trees and normals, per scan
-  Pairwise,   // each scan ICP'd against its overlapping neighbours
-  Global,     // global refinement (LUM or rounds against all neighbours)
-  Residuals,  // alignment residuals before/after
-  Merging,    // voxel merge of the aligned scans
+  Reading,          // reading the scan files
+  Filtering,        // statistical outlier removal, per scan
+  Surfaces,         // k-d trees and normals, per scan; which scans overlap
+  ResidualsBefore,  // alignment residuals at the given poses
+  Pairwise,         // each scan ICP'd against its overlapping neighbours
+  Global,           // global refinement (rounds against all neighbours, or LUM)
+  ResidualsAfter,   // alignment residuals at the refined poses
+  Merging,          // voxel merge of the aligned scans
 };
-constexpr int kStageCount = 7;
+constexpr int kStageCount = 8;
 
 const char* stage_name(Stage stage);
 
@@ -25,7 +26,8 @@ const char* stage_name(Stage stage);
 using StageProgress = std::function<void(Stage stage, std::size_t done, std::size_t total)>;
 
 // Calls progress when it is set.
-inline void report(const StageProgress& progress, Stage stage, std::size_t done, std::size_t total) {
+inline void report(const StageProgress& progress, Stage stage, std::size_t done,
+                   std::size_t total) {
   if (progress) progress(stage, done, total);
 }
 

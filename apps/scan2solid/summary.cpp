@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "summary.h"
+
+#include <cmath>
+
+namespace scan2solid {
+namespace {
+
+struct Units {
+  double scale;
+  const char* name;
+};
+
+// Metric scans (the bunny: 0.5 mm spacing) read better in millimetres.
+Units units_of(const PipelineReport& r) {
+  return r.spacing > 0 && r.spacing < 0.01 ? Units{1e3, "mm"} : Units{1, ""};
+}
+
+std::string length(double value, const Units& u) {
+  if (!std::isfinite(value)) return "n/a";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.4f%s%s", value * u.scale, *u.name ? " " : "", u.name);
+  return text;
+}
+
+void print_scans(const PipelineReport& r, std::FILE* out) {
+  const Units u = units_of(r);
+  std::fprintf(out, "%-14s %8s %8s %5s %14s %14s\n", "scan", "points", "kept", "nbrs",
+               "residual before", "after");
+  for (const ScanSummary& s : r.scans)
+    std::fprintf(out, "%-14s %8zu %8zu %5zu %14s %14s\n", s.name.c_str(), s.points_read,
+                 s.points_kept, s.alignment.neighbours.size(),
+                 length(s.alignment.residual_before, u).c_str(),
+                 length(s.alignment.residual_after, u).c_str());
+}
+
+void print_points(const PipelineReport& r, std::FILE* out) {
+  const Units u = units_of(r);
+  std::fprintf(out, "scans read        %zu, %zu points\n", r.scans.size(), r.points_read);
+  std::fprintf(out, "after filtering   %zu points\n", r.points_kept);
+  std::fprintf(out, "after merging     %zu points (leaf %s; spacing %s per scan, %s merged)\n",
+               r.points_merged, length(r.leaf, u).c_str(), length(r.spacing, u).c_str(),
+               length(r.merged_spacing, u).c_str());
+}
+
+void print_crust(const CrustSummary& c, std::FILE* out) {
+  const auto& t = c.topology;
+  std::fprintf(out, "crust             %zu vertices, %zu faces\n", c.vertices, c.faces);
+  std::fprintf(out, "closed 2-manifold %s (oriented %s), genus %ld, %zu component(s)\n",
+               t.closed() && t.manifold() ? "yes" : "NO", t.oriented() ? "yes" : "NO", t.genus(),
+               t.components);
+}
+
+void print_times(const RunSummary& s, std::FILE* out) {
+  std::fprintf(out, "time:");
+  for (int i = 0; i < kStageCount; ++i)
+    std::fprintf(out, " %s %.2f s,", stage_name(Stage(i)), s.pipeline.stage_seconds[i]);
+  if (s.has_crust) {
+    double crust = 0;
+    for (double t : s.crust.phase_seconds) crust += t;
+    std::fprintf(out, " power crust %.2f s, writing %.2f s,", crust, s.write_seconds);
+  }
+  std::fprintf(out, " total %.2f s\n", s.total_seconds);
+}
+
+}  // namespace
+
+void print_summary(const RunSummary& s, std::FILE* out) {
+  print_scans(s.pipeline, out);
+  print_points(s.pipeline, out);
+  if (s.has_crust) print_crust(s.crust, out);
+  print_times(s, out);
+  for (const std::string& note : s.pipeline.notes) std::fprintf(out, "note: %s\n", note.c_str());
+  for (const std::string& path : s.outputs) std::fprintf(out, "wrote %s\n", path.c_str());
+}
+
+}  // namespace scan2solid

@@ -32,6 +32,22 @@ double signed_volume(const Crust& crust) {
   return v;
 }
 
+// Every corner of a crust face is a power vertex on the radical plane of
+// the face's inner and outer polar balls.
+double worst_power_gap(const Result& r) {
+  auto power = [&](const Point& x, Index p) {
+    return (x - r.poles[p].center).squaredNorm() - r.poles[p].radius * r.poles[p].radius;
+  };
+  double worst = 0;
+  for (std::size_t f = 0; f < r.crust.faces.size(); ++f)
+    for (const Index* c = r.crust.faces.begin(f); c != r.crust.faces.end(f); ++c) {
+      const Point& x = r.crust.vertices[*c];
+      worst = std::max(worst, std::abs(power(x, r.crust.inner_pole[f]) -
+                                       power(x, r.crust.outer_pole[f])));
+    }
+  return worst;
+}
+
 class CrustOnShape : public testing::TestWithParam<Case> {};
 
 TEST_P(CrustOnShape, IsClosedOrientedManifoldNearTheSurface) {
@@ -49,6 +65,7 @@ TEST_P(CrustOnShape, IsClosedOrientedManifoldNearTheSurface) {
   EXPECT_EQ(t.genus(), shape.genus);
   EXPECT_EQ(r.stats.non_manifold_vertices_split, 0u) << "smooth, well sampled: no pinches";
   EXPECT_GT(signed_volume(r.crust), 0) << "faces must point outward";
+  EXPECT_LT(worst_power_gap(r), 1e-6 * diag * diag);
 
   const MeshDistance to_crust(triangulate(r.crust));
   EXPECT_LT(distances(samples, to_crust).max, 0.005 * diag) << "samples lie on the crust";

@@ -9,6 +9,8 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 
 #include "path_util.h"
 #include "powercrust/error.h"
@@ -51,7 +53,10 @@ AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
     }
     if (errno != EEXIST || attempt == 100) cannot_write(target_, std::strerror(errno));
   }
-  slot_ = internal::register_temp(temp_);
+  // Absolute, so that the interrupt handler finds it after a chdir.
+  std::error_code ec;
+  const auto absolute = std::filesystem::absolute(temp_, ec);
+  slot_ = internal::register_temp(ec ? temp_ : absolute.string());
 }
 
 AtomicFile::~AtomicFile() {

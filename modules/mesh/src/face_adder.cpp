@@ -55,7 +55,7 @@ std::vector<std::size_t> breadth_first_order(const Polygons& faces) {
 OpenMesh::FaceHandle FaceAdder::add(const Index* first, const Index* last) {
   corners_.clear();
   for (const Index* i = first; i != last; ++i) corners_.push_back(mesh_.vertex_handle(*i));
-  if (corners_.size() < 3) return {};
+  if (corners_.size() < 3) return OpenMesh::FaceHandle();
   OpenMesh::FaceHandle fh = mesh_.add_face(corners_);
   if (!fh.is_valid() && may_flip_) {
     std::reverse(corners_.begin(), corners_.end());

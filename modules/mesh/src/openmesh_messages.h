@@ -3,8 +3,10 @@
 // OpenMesh reports through its global streams omlog and omerr (by default
 // to std::cerr). The library must not print, and a failed read or write
 // should say why: while an OpenMeshMessages object lives, omlog is silenced
-// and omerr is captured. The streams are process-wide, so calls using this
-// from several threads at once would mix their messages.
+// and omerr writes into a string. (omerr's own targets are left alone:
+// OpenMesh's disconnect leaks the target it removes, so omerr's stream
+// buffer is swapped instead.) The streams are process-wide, so calls using
+// this from several threads at once would mix their messages.
 #include <sstream>
 #include <string>
 
@@ -21,9 +23,9 @@ class OpenMeshMessages {
   std::string reason(const std::string& fallback);
 
  private:
-  std::ostringstream captured_;
+  std::stringbuf captured_;
+  std::streambuf* omerr_buffer_ = nullptr;  // restored on destruction
   bool log_was_enabled_ = false;
-  bool cerr_was_connected_ = false;
 };
 
 }  // namespace powercrust::mesh::internal

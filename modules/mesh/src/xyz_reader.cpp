@@ -25,6 +25,8 @@ PointCloudData read_xyz(std::istream& in, const std::string& path, const ReadOpt
   std::size_t columns = 0;
   while (std::getline(in, line)) {
     ++line_number;
+    // Editors on Windows may start a UTF-8 text file with a byte-order mark.
+    if (line_number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     if (skippable(line)) continue;
     double v[6];
     const std::size_t n = leading_numbers(line, v, 6);

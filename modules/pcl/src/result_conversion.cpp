@@ -34,7 +34,7 @@ void medial_axis_to_polygon_mesh(const Result& r, pcl::PolygonMesh& mesh) {
   mesh.polygons.resize(r.power_shape.triangles.size());
   for (std::size_t t = 0; t < r.power_shape.triangles.size(); ++t) {
     const auto& tri = r.power_shape.triangles[t];
-    mesh.polygons[t].vertices = {tri[0], tri[1], tri[2]};
+    mesh.polygons[t].vertices.assign(tri.begin(), tri.end());
   }
 }
 

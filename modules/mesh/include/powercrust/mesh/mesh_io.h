@@ -7,7 +7,8 @@
 //         lone_edges); always binary.
 //   .ply  polygons kept; float coordinates; scalar (int/double) vertex and
 //         face properties as extra PLY properties, doubles written as
-//         double. Vec3d and mesh-level properties are not written.
+//         double (ascii: 17 digits), so they read back exactly. Vec3d and
+//         mesh-level properties (lone_edges) are not written.
 //   .off  .obj  polygons kept, float coordinates, no properties; text.
 //   .stl  a triangulated copy (STL holds triangles only), float.
 #include <string>
@@ -29,6 +30,10 @@ struct WriteOptions {
 // an unknown extension (the message lists the supported ones).
 void write_mesh(const PolyMesh& mesh, const std::string& path, const WriteOptions& options = {},
                 std::string* warning = nullptr);
+
+// Checks before any work is done that write_mesh can write path: a known
+// extension and an existing folder. Throws powercrust::Error otherwise.
+void check_mesh_output(const std::string& path);
 
 // Reads a mesh by extension, with the properties the format keeps (.om:
 // all; .ply: the scalar ones) made persistent again. Vertex and face normals

@@ -16,8 +16,10 @@ struct PointCloudData {
   std::vector<Point> points;
   std::vector<Point> normals;  // one per point, or empty if the file has none
   // Stanford range scans (PLY element `range_grid`): the scanner's pixel
-  // grid, row-major, grid_width * grid_height entries, each the index of the
-  // point seen by that pixel or -1. Empty if the file has no grid.
+  // grid, row-major, grid_width * grid_height entries, each the index into
+  // points of the point that pixel saw, or -1 (nothing seen, or a skipped
+  // non-finite point). Empty if the file has no grid, or no obj_info
+  // num_cols/num_rows to give it a shape.
   int grid_width = 0, grid_height = 0;
   std::vector<std::int32_t> grid;
   // Points dropped for a NaN or infinite coordinate or normal component
@@ -35,8 +37,9 @@ struct ReadOptions {
 //   .xyz .txt .pts  text, one point per line: x y z [nx ny nz] [ignored...];
 //                   six or more numbers on the first point line mean columns
 //                   4-6 are normals. `#` starts a comment; blank lines skip.
-//   .ply            ascii, binary_little_endian or binary_big_endian; the
-//                   `vertex` element's x y z [nx ny nz] (any scalar type),
+//   .ply            ascii (one record per line), binary_little_endian or
+//                   binary_big_endian; the `vertex` element's x y z
+//                   [nx ny nz] (any scalar type),
 //                   every other property and element skipped; Stanford
 //                   `range_grid` read when obj_info num_cols/num_rows exist.
 // Throws powercrust::Error with a one-line message "path[:line]: reason" on

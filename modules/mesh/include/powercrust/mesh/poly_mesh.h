@@ -13,6 +13,12 @@
 #include "powercrust/mesh/property_names.h"
 #include "powercrust/result.h"
 
+// OpenMesh's PropertyT<Vec3d>::push_back copies a default-constructed (so
+// uninitialised) VectorT, which GCC's -Wmaybe-uninitialized reports in every
+// file that creates a mesh. It is instantiated once instead, in the mesh
+// library (src/openmesh_instances.cpp), where that warning is silenced.
+extern template class OpenMesh::PropertyT<OpenMesh::Vec3d>;
+
 namespace powercrust::mesh {
 
 // Double precision throughout: power-diagram vertices of a dense sample are

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "cli.h"
+
+#include "options_cli.h"
+
+namespace scan2solid::app {
+namespace {
+
+void add_pipeline_options(CLI::App& cli, Arguments& a) {
+  PipelineOptions& p = a.pipeline;
+  cli.add_flag("--no-refine", a.no_refine, "Keep the conf poses (residuals are still measured)");
+  cli.add_option("--icp-iterations", p.registration.icp_iterations, "Iterations per ICP run")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cli.add_option("--global", a.global, "Global alignment after pairwise ICP: rounds, lum or none")
+      ->check(CLI::IsMember({"rounds", "lum", "none"}))
+      ->capture_default_str();
+  cli.add_option("--voxel", p.voxel_leaf,
+                 "Merge voxel leaf in input units (default: 1.5 x the sample spacing)")
+      ->check(CLI::PositiveNumber);
+  cli.add_option("--sor-k", p.outliers.k, "Outlier removal: neighbours per point")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  cli.add_option("--sor-std", p.outliers.std_multiplier,
+                 "Outlier removal: standard deviations kept")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cli.add_flag(
+      "--no-filter", [&p](std::int64_t) { p.filter = false; }, "Skip outlier removal");
+}
+
+}  // namespace
+
+void add_arguments(CLI::App& cli, Arguments& a) {
+  cli.add_option("INPUT", a.inputs,
+                 "A Stanford .conf file, or point files (.ply/.xyz) already in one frame "
+                 "(default: datasets/stanford_bunny/data/bun.conf)");
+  cli.add_option("-o,--output", a.output,
+                 "The solid: .ply, .om, .off, .obj or .stl "
+                 "(default: out/NAME_solid.ply and .om)");
+  cli.add_option("--mat", a.medial_axis,
+                 "The medial axis (power shape) (default with no -o: out/NAME_mat.ply)");
+  cli.add_option("--json", a.json, "Also write the summary as JSON here");
+  cli.add_flag("-q,--quiet", a.quiet, "Print nothing but errors");
+  add_pipeline_options(cli, a);
+  powercrust::app::add_algorithm_options(cli, a.crust);
+}
+
+}  // namespace scan2solid::app

@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// scan2solid's command line: what the user asked for (plan.h fills in the
+// defaults).
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "pipeline.h"
+#include "powercrust/options.h"
+
+namespace scan2solid::app {
+
+struct Arguments {
+  std::vector<std::string> inputs;  // one .conf, or point files; none = the bunny
+  std::string output, medial_axis, json;
+  std::string global = "rounds";
+  bool quiet = false;
+  bool no_refine = false;
+  PipelineOptions pipeline;
+  powercrust::Options crust;
+};
+
+void add_arguments(CLI::App& cli, Arguments& arguments);
+
+}  // namespace scan2solid::app

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// scan2solid: Cyberware-style range scans (a Stanford .conf and its scans)
+// in; one watertight solid (the power crust) and its medial axis out.
+// With no arguments it runs on the shipped Stanford bunny.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <new>
+
+#include "cli.h"
+#include "output_files.h"
+#include "pcl_console.h"
+#include "plan.h"
+#include "powercrust/error.h"
+#include "powercrust/mesh/atomic_file.h"
+#include "powercrust/mesh/point_io.h"
+#include "powercrust/reconstruct.h"
+#include "powercrust/surface_check.h"
+#include "scan_progress.h"
+#include "summary.h"
+#include "terminal_progress.h"
+
+namespace {
+
+namespace pm = powercrust::mesh;
+using scan2solid::app::Arguments;
+using scan2solid::app::Plan;
+using Clock = std::chrono::steady_clock;
+
+// The mesh module reads the scans: PLY with range_grid, or xyz.
+std::vector<powercrust::Point> read_points(const std::string& path) {
+  return pm::read_point_file(path).points;
+}
+
+void apply_arguments(Arguments& a) {
+  auto& r = a.pipeline.registration;
+  r.refine = !a.no_refine;
+  r.global = a.global == "lum"    ? scan2solid::GlobalMethod::Lum
+             : a.global == "none" ? scan2solid::GlobalMethod::None
+                                  : scan2solid::GlobalMethod::Rounds;
+}
+
+scan2solid::CrustSummary crust_summary(const powercrust::Result& result) {
+  scan2solid::CrustSummary c;
+  c.samples = result.samples.size();
+  c.vertices = result.crust.vertices.size();
+  c.faces = result.crust.faces.size();
+  c.topology = powercrust::check_surface(result.crust.faces, result.crust.vertices.size());
+  c.phase_seconds = result.stats.phase_seconds;
+  return c;
+}
+
+int run(Arguments& a) {
+  const auto start = Clock::now();
+  apply_arguments(a);
+  const Plan plan = scan2solid::app::make_plan(a);
+  scan2solid::app::ScanProgress scan_progress(a.quiet);
+  scan2solid::RunSummary summary;
+  summary.input = plan.input_name;
+  scan2solid::PipelineResult scans =
+      scan2solid::run_pipeline(plan.input, read_points, a.pipeline, scan_progress.callback());
+  summary.pipeline = scans.report;
+
+  powercrust::app::TerminalProgress crust_progress(a.quiet);
+  const powercrust::Result result =
+      powercrust::reconstruct(scans.points, a.crust, crust_progress.callback());
+  summary.has_crust = true;
+  summary.crust = crust_summary(result);
+
+  scan2solid::app::write_outputs(plan, result, summary, start);
+  if (!a.quiet) scan2solid::print_summary(summary, stderr);
+  return summary.crust.topology.closed_oriented_manifold() ? 0 : 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{
+      "scan2solid: range scans (a Stanford .conf, or aligned point files) to one "
+      "watertight solid by the power crust"};
+  Arguments arguments;
+  scan2solid::app::add_arguments(cli, arguments);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "scan2solid: %s (see --help)\n", e.what());
+    return 1;
+  }
+  pm::install_interrupt_cleanup();
+  scan2solid::silence_pcl_console();  // errors come back as exceptions, shown below
+  try {
+    return run(arguments);
+  } catch (const powercrust::Error& e) {
+    std::fprintf(stderr, "scan2solid: %s\n", e.what());
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "scan2solid: out of memory\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "scan2solid: %s\n", e.what());
+  }
+  return 1;
+}

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// What a scan2solid run did, for people (text) and for scripts (JSON).
+#include <array>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "pipeline.h"
+#include "powercrust/progress.h"
+#include "powercrust/surface_check.h"
+
+namespace scan2solid {
+
+struct CrustSummary {
+  std::size_t samples = 0;  // distinct points the power crust used
+  std::size_t vertices = 0, faces = 0;
+  powercrust::SurfaceTopology topology;
+  std::array<double, powercrust::kPhaseCount> phase_seconds{};
+};
+
+struct RunSummary {
+  std::string input;  // the conf file, or the first point file
+  PipelineReport pipeline;
+  bool has_crust = false;
+  CrustSummary crust;
+  double write_seconds = 0;
+  double total_seconds = 0;
+  std::vector<std::string> outputs;
+};
+
+// Lengths are shown in millimetres when the scans look metric (spacing
+// below 1 cm), otherwise in the input's units.
+void print_summary(const RunSummary& summary, std::FILE* out);
+
+// The same facts as one JSON object; lengths in the input's units, NaN as
+// null.
+std::string summary_json(const RunSummary& summary);
+
+}  // namespace scan2solid

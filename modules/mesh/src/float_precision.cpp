@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "float_precision.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace powercrust::mesh::internal {
+namespace {
+
+constexpr double kTolerance = 1e-6;  // of the bounding-box diagonal
+
+double rounding_error(const OpenMesh::Vec3d& p) {
+  const OpenMesh::Vec3d rounded(static_cast<float>(p[0]), static_cast<float>(p[1]),
+                                static_cast<float>(p[2]));
+  return (p - rounded).norm();
+}
+
+}  // namespace
+
+std::string float_rounding_warning(const PolyMesh& mesh, const std::string& path) {
+  if (mesh.n_vertices() == 0) return {};
+  OpenMesh::Vec3d lo = mesh.point(*mesh.vertices().begin()), hi = lo;
+  double worst = 0;
+  for (const OpenMesh::VertexHandle v : mesh.vertices()) {
+    const OpenMesh::Vec3d& p = mesh.point(v);
+    lo.minimize(p);
+    hi.maximize(p);
+    worst = std::max(worst, rounding_error(p));
+  }
+  const double diagonal = (hi - lo).norm();
+  if (diagonal == 0 || worst <= kTolerance * diagonal) return {};
+  std::ostringstream out;
+  out.precision(3);
+  out << path << ": this format stores float coordinates; rounding moves vertices by up to "
+      << worst << " (" << worst / diagonal << " of the bounding-box diagonal); .om keeps doubles";
+  return out.str();
+}
+
+}  // namespace powercrust::mesh::internal

@@ -1,0 +1,21 @@
+# scan2solid's scan pipeline (apps/scan2solid, library scan2solid_pipeline):
+# conf parsing, the pose convention on real scans, ICP, registration of a
+# perturbed scan, merging. Uses datasets/stanford_bunny of this repository.
+powercrust_add_test(scan2solid_tests
+  bunny_data.cpp
+  conf_file_test.cpp
+  pose_convention_test.cpp
+  icp_test.cpp
+  registration_test.cpp
+  merge_test.cpp
+)
+target_link_libraries(scan2solid_tests PRIVATE scan2solid_pipeline)
+target_compile_definitions(scan2solid_tests PRIVATE POWERCRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The app as a process (needs the mesh module).
+if(TARGET scan2solid)
+  add_test(NAME scan2solid_cli
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scan2solid_cli.sh $<TARGET_FILE:scan2solid>
+                   ${PROJECT_SOURCE_DIR}/datasets/stanford_bunny/data)
+  set_tests_properties(scan2solid_cli PROPERTIES TIMEOUT 300)
+endif()

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# scan2solid as a process: errors are one line on stderr with exit code 1 and
+# leave no file behind; a small real run (two bunny scans) writes every
+# output and a JSON summary.
+# usage: scan2solid_cli.sh SCAN2SOLID_BINARY BUNNY_DATA_FOLDER
+set -uo pipefail
+bin=$1
+data=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# expect_error EXPECTED_TEXT ARGS...: exit 1, one stderr line containing the text, no new files.
+expect_error() {
+  local expected=$1; shift
+  local before after
+  before=$(find . | sort)
+  "$bin" "$@" >out.txt 2>err.txt
+  local code=$?
+  local lines
+  lines=$(wc -l <err.txt)
+  grep -qF -- "$expected" err.txt || fail "$*: stderr lacks '$expected': $(cat err.txt)"
+  [ "$code" -eq 1 ] || fail "$*: exit $code, expected 1"
+  [ "$lines" -eq 1 ] || fail "$*: $lines stderr lines"
+  rm -f out.txt err.txt
+  after=$(find . | sort)
+  [ "$before" = "$after" ] || fail "$*: left files behind"
+}
+
+printf 'camera 0 0 0 0 0 0 1\nbmesh a.ply 1 2 3\n' >broken.conf
+printf 'bmesh %s/bun000.ply 0 0 0 0 0 0 1\nbmesh gone.ply 0 0 0 0 0 0 1\n' "$data" >missing.conf
+expect_error "nothere.conf" nothere.conf -o x.ply
+expect_error "broken.conf:2: bmesh needs a file and 7 numbers" broken.conf -o x.ply
+expect_error "missing.conf:2: scan file 'gone.ply' not found" missing.conf -o x.ply
+expect_error "unknown mesh format" broken.conf -o x.abc
+expect_error "no folder" broken.conf -o nowhere/x.ply
+expect_error "not both" broken.conf a.ply -o x.ply
+expect_error "--sor-k" --sor-k 0 -o x.ply
+
+"$bin" --help >/dev/null 2>&1 || fail "--help"
+
+# Two overlapping scans at their conf poses (absolute scan paths).
+grep -E '^bmesh (bun000|bun045)\.ply' "$data/bun.conf" | sed "s|^bmesh |bmesh $data/|" >two.conf
+"$bin" two.conf -o two.ply --mat two_mat.ply --json two.json --quiet 2>err.txt
+code=$?
+[ "$code" -eq 0 ] || fail "two-scan run: exit $code: $(cat err.txt)"
+[ ! -s err.txt ] || fail "--quiet printed: $(cat err.txt)"
+for f in two.ply two_mat.ply two.json; do [ -s "$f" ] || fail "missing $f"; done
+grep -q '"closed_2_manifold": true' two.json || fail "crust not a closed 2-manifold"
+grep -q '"name": "bun045.ply"' two.json || fail "no bun045 in the summary"
+
+[ "$failures" -eq 0 ] && echo "all scan2solid CLI checks passed"
+exit "$failures"
