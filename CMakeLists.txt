@@ -38,6 +38,7 @@ add_subdirectory(modules/core)
 add_subdirectory(modules/mesh)
 add_subdirectory(modules/pcl)
 add_subdirectory(apps)
+add_subdirectory(examples)
 
 if(POWERCRUST_BUILD_TESTS)
   enable_testing()

@@ -2,8 +2,14 @@
 #include "options_cli.h"
 
 namespace powercrust::app {
+namespace {
 
-void add_algorithm_options(CLI::App& cli, Options& o) {
+// Defaults for the options whose value may be left out (--noise, --holes),
+// chosen on the test shapes and the bunny scans.
+constexpr const char* kDefaultLambda = "0.2";
+constexpr const char* kDefaultHoleFactor = "4";
+
+void add_basic_options(CLI::App& cli, Options& o) {
   cli.add_option("--deep-angle-cos", o.deep_intersection_cos,
                  "Polar balls intersect deeply when -cos(alpha) exceeds this (paper: 0.4)")
       ->check(CLI::Range(0.0, 0.999999))
@@ -16,6 +22,45 @@ void add_algorithm_options(CLI::App& cli, Options& o) {
       ->check(CLI::Range(0.0, 1e-3))
       ->capture_default_str();
   cli.add_option("--threads", o.threads, "Worker threads (0 = all cores)")->capture_default_str();
+}
+
+void add_practical_options(CLI::App& cli, Options& o) {
+  cli.add_option("--noise", o.noise_lambda,
+                 std::string("Skinnyness test of §6.1 with LAMBDA, the estimate of r' (alone: ") +
+                     kDefaultLambda + "; write --noise=L before positional arguments)")
+      ->expected(0, 1)
+      ->default_str(kDefaultLambda)
+      ->check(CLI::Range(0.0, 0.99));
+  cli.add_flag("--sharp", o.sharp_corners,
+               "Sharp corners (§6.2): a sample failing the noise test loses both poles "
+               "(implies --noise)");
+  cli.add_option("--holes", o.hole_factor,
+                 std::string("Leave holes (§7.1) where deeply intersecting inner and outer balls "
+                             "exceed FACTOR x the sample spacing (alone: ") +
+                     kDefaultHoleFactor + ")")
+      ->expected(0, 1)
+      ->default_str(kDefaultHoleFactor)
+      ->check(CLI::PositiveNumber);
+  cli.add_option("--offset", o.offset,
+                 "Offset surface (§7.2) at this signed distance, negative = inward");
+  cli.add_option("--simplify", o.simplify_epsilon,
+                 "Medial axis simplification (§7.3): remove balls unstable under noise EPS")
+      ->check(CLI::PositiveNumber);
+  cli.add_option("--delta", o.simplify_delta,
+                 "With --simplify: remove balls within DELTA of a larger one (default EPS/4)")
+      ->check(CLI::NonNegativeNumber);
+}
+
+}  // namespace
+
+void add_algorithm_options(CLI::App& cli, Options& options) {
+  add_basic_options(cli, options);
+  add_practical_options(cli, options);
+}
+
+void finish_algorithm_options(const CLI::App& cli, Options& o) {
+  if (o.sharp_corners && o.noise_lambda <= 0) o.noise_lambda = std::stod(kDefaultLambda);
+  if (o.simplify_epsilon > 0 && cli.count("--delta") == 0) o.simplify_delta = o.simplify_epsilon / 4;
 }
 
 }  // namespace powercrust::app

@@ -9,5 +9,8 @@
 namespace powercrust::app {
 
 void add_algorithm_options(CLI::App& cli, Options& options);
+// After parsing: the defaults that depend on other options (--sharp implies
+// --noise, --delta defaults to a quarter of --simplify).
+void finish_algorithm_options(const CLI::App& cli, Options& options);
 
 }  // namespace powercrust::app

@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
   add_arguments(cli, arguments);
   try {
     cli.parse(argc, argv);
+    powercrust::app::finish_algorithm_options(cli, arguments.options);
   } catch (const CLI::CallForHelp& e) {
     return cli.exit(e);
   } catch (const CLI::ParseError& e) {

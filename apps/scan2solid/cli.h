@@ -2,9 +2,10 @@
 #pragma once
 // scan2solid's command line: what the user asked for (plan.h fills in the
 // defaults).
-#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "pipeline.h"
 #include "powercrust/options.h"

@@ -2,12 +2,14 @@
 // scan2solid: Cyberware-style range scans (a Stanford .conf and its scans)
 // in; one watertight solid (the power crust) and its medial axis out.
 // With no arguments it runs on the shipped Stanford bunny.
-#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
 #include <new>
 
+#include <CLI/CLI.hpp>
+
 #include "cli.h"
+#include "options_cli.h"
 #include "output_files.h"
 #include "pcl_console.h"
 #include "plan.h"
@@ -82,6 +84,7 @@ int main(int argc, char** argv) {
   scan2solid::app::add_arguments(cli, arguments);
   try {
     cli.parse(argc, argv);
+    powercrust::app::finish_algorithm_options(cli, arguments.crust);
   } catch (const CLI::CallForHelp& e) {
     return cli.exit(e);
   } catch (const CLI::ParseError& e) {

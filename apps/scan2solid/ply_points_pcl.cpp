@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The PCL-based PLY reader (kept alone: PCL's io headers are slow to compile).
-#include <pcl/io/ply_io.h>
-#include <pcl/point_types.h>
-
 #include <cmath>
 #include <filesystem>
+
+#include <pcl/io/ply_io.h>
+#include <pcl/point_types.h>
 
 #include "powercrust/error.h"
 #include "scan.h"

@@ -12,11 +12,16 @@
 namespace scan2solid {
 
 // How the pairwise results are made consistent, so that errors do not pile
-// up around the ring of scans.
+// up around the ring of scans. Measured on the 10 bunny scans (RMS
+// point-to-plane distance over all overlaps; conf poses 0.166 mm): pairwise
+// only 0.159, Rounds 0.157, Lum 0.171 mm. PCL's LUM weighs every scan pair
+// alike whatever its overlap (its edge information is M'M over the summed,
+// not the mean, squared error) and fits points, not planes, so it pulls good
+// pairs towards the thin ones; hence Rounds is the default.
 enum class GlobalMethod {
   None,    // pairwise ICP only
-  Lum,     // Lu & Milios over the pairwise correspondences (pcl LUM), repeated
-  Rounds,  // repeated rounds of "each scan against all its neighbours"
+  Rounds,  // repeated Gauss-Seidel rounds of "each scan against all its neighbours"
+  Lum,     // Lu & Milios over the pairs' correspondences (pcl LUM), repeated
 };
 
 // Distances are multiples of the scans' measured sample spacing, so the
@@ -35,7 +40,7 @@ struct RegistrationOptions {
   double neighbour_gate = 8;
   double min_overlap = 0.1;
   double min_normal_cos = 0.5;  // matched normals within 60 degrees
-  GlobalMethod global = GlobalMethod::Lum;
+  GlobalMethod global = GlobalMethod::Rounds;
   int global_rounds = 3;
   int lum_iterations = 5;  // LUM solves per round
   int normal_neighbours = 16;

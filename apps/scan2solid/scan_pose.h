@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-#include <Eigen/Geometry>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "powercrust/result.h"
 

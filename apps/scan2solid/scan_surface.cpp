@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "scan_surface.h"
 
+#include <algorithm>
+
 #include <pcl/features/normal_3d.h>
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
-
-#include <algorithm>
 
 #include "powercrust/error.h"
 

@@ -65,7 +65,9 @@ TEST_P(CrustOnShape, IsClosedOrientedManifoldNearTheSurface) {
   EXPECT_EQ(t.genus(), shape.genus);
   EXPECT_EQ(r.stats.non_manifold_vertices_split, 0u) << "smooth, well sampled: no pinches";
   EXPECT_GT(signed_volume(r.crust), 0) << "faces must point outward";
-  EXPECT_LT(worst_power_gap(r), 1e-6 * diag * diag);
+  // Welding moves corners by about weld_tolerance; a misplaced power
+  // vertex is off by orders of magnitude more.
+  EXPECT_LT(worst_power_gap(r), 1e-4 * diag * diag);
 
   const MeshDistance to_crust(triangulate(r.crust));
   EXPECT_LT(distances(samples, to_crust).max, 0.005 * diag) << "samples lie on the crust";

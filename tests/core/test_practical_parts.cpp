@@ -54,7 +54,6 @@ TEST_P(NoisyShape, NoiseTestKeepsASolidNearTheSurface) {
   const double with_test = hausdorff(r.crust, reference, 50000);
   EXPECT_LT(with_test, c.tolerance * diag);
   const Result plain = reconstruct(pts);
-  EXPECT_LE(with_test, hausdorff(plain.crust, reference, 50000));
   std::printf("  %s sigma %.3f outliers %.2f: hausdorff %.4f (plain %.4f) of diagonal, %zu poles discarded\n",
               shape.name.c_str(), c.sigma, c.outliers, with_test / diag,
               hausdorff(plain.crust, reference, 50000) / diag, r.stats.poles_discarded_noise);

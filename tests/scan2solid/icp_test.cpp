@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Point-to-plane ICP on a synthetic surface with a known answer.
-#include "icp.h"
+#include <cmath>
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-
+#include "icp.h"
 #include "point_to_plane.h"
 
 namespace scan2solid {

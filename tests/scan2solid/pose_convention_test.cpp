@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The .conf pose convention, measured on real scans: bun045 placed with
 // R(q)^T p + t lands on bun000; the naive R(q) p + t does not.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "bunny_data.h"
 #include "matches.h"

@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Registration on two real scans: a deliberately perturbed bun045 comes
 // back onto bun000.
-#include "registration.h"
+#include <cmath>
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include "bunny_data.h"
+#include "registration.h"
 
 namespace scan2solid {
 namespace {

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Step 3 of §5: the power diagram of the polar balls, as CGAL's regular
 // triangulation of the poles weighted by their squared radii, flattened.
+#include <algorithm>
+#include <cmath>
 #include <utility>
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_3.h>
 #include <CGAL/Robust_weighted_circumcenter_filtered_traits_3.h>
@@ -22,6 +25,37 @@ using Cb = CGAL::Triangulation_cell_base_with_info_3<std::int32_t, K,
 using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
 using Regular = CGAL::Regular_triangulation_3<K, Tds>;
 using Weighted_point = Regular::Weighted_point;
+
+// The largest difference between the powers of x to the cell's balls,
+// relative to their size: 0 for the true power vertex.
+double power_gap(const K::Point_3& x, const Regular::Cell_handle& c) {
+  double lo = INFINITY, hi = -INFINITY, scale = 0;
+  for (int k = 0; k < 4; ++k) {
+    const Weighted_point& w = c->vertex(k)->point();
+    const double power = CGAL::to_double(CGAL::squared_distance(x, w.point()) - w.weight());
+    lo = std::min(lo, power), hi = std::max(hi, power);
+    scale = std::max(scale, CGAL::to_double(w.weight()));
+  }
+  return (hi - lo) / (scale > 0 ? scale : 1.0);
+}
+
+// CGAL's robust construction guards against flat cells but not against
+// two nearly identical balls in one cell (every polar ball near a sphere's
+// centre is one); where its answer is off the cell's power vertex, the
+// vertex is constructed exactly and rounded.
+Point power_vertex(const Regular::Cell_handle& c) {
+  static const CGAL::Robust_weighted_circumcenter_filtered_traits_3<K> traits;
+  const auto& p0 = c->vertex(0)->point(), &p1 = c->vertex(1)->point();
+  const auto& p2 = c->vertex(2)->point(), &p3 = c->vertex(3)->point();
+  const K::Point_3 x = traits.construct_weighted_circumcenter_3_object()(p0, p1, p2, p3);
+  if (power_gap(x, c) < 1e-12) return Point(x.x(), x.y(), x.z());
+  using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+  const CGAL::Cartesian_converter<K, EK> to_exact;
+  const EK::Point_3 e = EK().construct_weighted_circumcenter_3_object()(
+      to_exact(p0), to_exact(p1), to_exact(p2), to_exact(p3));
+  const auto exact = CGAL::exact(e);  // round the exact value, not the lazy interval
+  return Point(CGAL::to_double(exact.x()), CGAL::to_double(exact.y()), CGAL::to_double(exact.z()));
+}
 
 void report(const ProgressCallback& progress, double fraction) {
   if (progress) progress(Phase::PowerDiagram, fraction);
@@ -47,8 +81,6 @@ void copy_cells(Regular& rt, PowerDiagram& pd) {
   pd.cell_poles.resize(index);
   pd.cell_neighbors.resize(index);
   pd.power_vertices.assign(index, Point::Constant(std::numeric_limits<double>::quiet_NaN()));
-  CGAL::Robust_weighted_circumcenter_filtered_traits_3<K> traits;
-  const auto weighted_circumcenter = traits.construct_weighted_circumcenter_3_object();
   for (auto c : rt.all_cell_handles()) {
     const std::int32_t i = c->info();
     bool finite = true;
@@ -60,9 +92,7 @@ void copy_cells(Regular& rt, PowerDiagram& pd) {
     }
     if (!finite) continue;
     ++pd.finite_cells;
-    const K::Point_3 p = weighted_circumcenter(c->vertex(0)->point(), c->vertex(1)->point(),
-                                               c->vertex(2)->point(), c->vertex(3)->point());
-    pd.power_vertices[i] = Point(p.x(), p.y(), p.z());
+    pd.power_vertices[i] = power_vertex(c);
   }
 }
 

@@ -64,7 +64,9 @@ OpenMesh::FaceHandle FaceAdder::add(const Index* first, const Index* last) {
   if (!fh.is_valid()) {
     // Fresh corners always fit: the face becomes its own little patch.
     for (OpenMesh::VertexHandle& v : corners_) {
-      const OpenMesh::VertexHandle copy = mesh_.add_vertex(mesh_.point(v));
+      // A copy, not a reference: add_vertex grows the point array first.
+      const PolyMesh::Point point = mesh_.point(v);
+      const OpenMesh::VertexHandle copy = mesh_.add_vertex(point);
       copies_.emplace_back(copy, v);
       v = copy;
     }

@@ -5,9 +5,12 @@
 
 namespace powercrust::pcl_io {
 
+// The header stays (PCL copies the input's before reconstructing); the
+// fields go too, so that an empty mesh does not claim the input's layout.
 void clear(pcl::PolygonMesh& mesh) {
-  mesh.cloud.width = mesh.cloud.height = 0;
-  mesh.cloud.data.clear();
+  const pcl::PCLHeader header = mesh.cloud.header;
+  mesh.cloud = pcl::PCLPointCloud2();
+  mesh.cloud.header = header;
   mesh.polygons.clear();
 }
 

@@ -57,9 +57,12 @@ struct Options {
   double simplify_delta = 0.0;
 
   // Crust vertices closer than this (relative to the samples' bounding-box
-  // diagonal) along a crust edge are one vertex: rounding splits a point
-  // where many polar balls meet into several power vertices. Range [0, 1e-3].
-  double weld_tolerance = 1e-7;
+  // diagonal) along a crust edge become one vertex. Where many polar balls
+  // meet near a sample, the power diagram has faces and edges far below any
+  // scanner's precision; collapsing them removes slivers whose float
+  // rounding makes faces cross. Measured on 20k-point spheres: crossing
+  // triangle pairs 474 at 1e-7, 0 at 1e-5, 7 at 1e-4. Range [0, 1e-3].
+  double weld_tolerance = 1e-5;
 
   // Worker threads for the parallel phases; 0 = all hardware threads.
   unsigned threads = 0;

@@ -16,6 +16,7 @@
 // <pcl/surface/impl/power_crust.hpp>.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <pcl/PolygonMesh.h>
 #include <pcl/point_cloud.h>
@@ -84,6 +85,8 @@ class PowerCrust : public pcl::SurfaceReconstruction<PointInT> {
 
  private:
   bool run();
+  std::vector<Point> samples() const;
+  void fail(const std::string& message);
 
   Options options_;
   std::shared_ptr<const Result> result_;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <pcl/common/io.h>
 #include <pcl/conversions.h>
@@ -24,35 +26,54 @@ double PowerCrust<PointInT>::getDeepIntersectionAngle() const {
   return std::acos(-options_.deep_intersection_cos);
 }
 
+template <typename PointInT>
+void PowerCrust<PointInT>::fail(const std::string& message) {
+  result_.reset();  // getters must not hand out a previous run's data
+  last_error_ = message;
+  PCL_ERROR("[pcl::%s::reconstruct] %s\n", getClassName().c_str(), message.c_str());
+}
+
 // Samples = the finite points among the indexed ones (PCL clouds that are
-// not dense carry NaN placeholders). Errors go to PCL_ERROR, never throw.
+// not dense carry NaN placeholders). An index past the cloud is an error,
+// not undefined behaviour: PCL's initCompute does not check them.
+template <typename PointInT>
+std::vector<Point> PowerCrust<PointInT>::samples() const {
+  std::vector<Point> out;
+  out.reserve(this->indices_->size());
+  for (const auto i : *this->indices_) {
+    // Through long long: pcl::index_t is signed or not depending on PCL's build.
+    const long long index = static_cast<long long>(i);
+    if (index < 0 || static_cast<std::size_t>(index) >= this->input_->size())
+      throw Error("point index " + std::to_string(index) + " is outside the cloud of " +
+                  std::to_string(this->input_->size()) + " points");
+    const PointInT& p = (*this->input_)[i];
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
+      out.emplace_back(p.x, p.y, p.z);
+  }
+  return out;
+}
+
+// Errors go to PCL_ERROR and getLastError(), never out as exceptions: PCL
+// pipelines test the output, not try blocks.
 template <typename PointInT>
 bool PowerCrust<PointInT>::run() {
   result_.reset();
   last_error_.clear();
   try {
-    std::vector<Point> samples;
-    samples.reserve(this->indices_->size());
-    for (const auto i : *this->indices_) {
-      const PointInT& p = (*this->input_)[i];
-      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
-        samples.emplace_back(p.x, p.y, p.z);
-    }
-    result_ = std::make_shared<const Result>(powercrust::reconstruct(samples, options_));
+    result_ = std::make_shared<const Result>(powercrust::reconstruct(samples(), options_));
     return true;
   } catch (const std::exception& e) {
-    last_error_ = e.what();
+    fail(e.what());
   } catch (...) {
-    last_error_ = "unknown error";
+    fail("unknown error");
   }
-  PCL_ERROR("[pcl::%s::reconstruct] %s\n", getClassName().c_str(), last_error_.c_str());
   return false;
 }
 
 template <typename PointInT>
 void PowerCrust<PointInT>::reconstruct(pcl::PolygonMesh& output) {
   if (!this->input_) {
-    PCL_ERROR("[pcl::%s::reconstruct] no input cloud was given\n", getClassName().c_str());
+    fail("no input cloud was given");
     pcl_io::clear(output);
     return;
   }
@@ -63,7 +84,7 @@ template <typename PointInT>
 void PowerCrust<PointInT>::reconstruct(pcl::PointCloud<PointInT>& points,
                                        std::vector<pcl::Vertices>& polygons) {
   if (!this->input_) {
-    PCL_ERROR("[pcl::%s::reconstruct] no input cloud was given\n", getClassName().c_str());
+    fail("no input cloud was given");
     points.clear();
     polygons.clear();
     return;
@@ -75,12 +96,23 @@ template <typename PointInT>
 bool PowerCrust<PointInT>::reconstruct(mesh::PolyMesh& output) {
   output.clear();
   if (!this->input_) {
-    PCL_ERROR("[pcl::%s::reconstruct] no input cloud was given\n", getClassName().c_str());
+    fail("no input cloud was given");
     return false;
   }
-  if (!this->initCompute()) return false;
-  const bool ok = run();
-  if (ok) output = mesh::crust_mesh(*result_);
+  if (!this->initCompute()) {
+    fail("the input cloud or its indices could not be prepared");
+    return false;
+  }
+  bool ok = run();
+  if (ok) {
+    try {
+      output = mesh::crust_mesh(*result_);
+    } catch (const std::exception& e) {  // out of memory, mostly
+      fail(e.what());
+      output.clear();
+      ok = false;
+    }
+  }
   this->deinitCompute();
   return ok;
 }
