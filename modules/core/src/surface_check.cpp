@@ -60,7 +60,7 @@ void classify_edges(const std::vector<HalfEdge>& h, SurfaceTopology& t, UnionFin
       corners.unite(a.corner_from, same ? b.corner_from : b.corner_to);
       corners.unite(a.corner_to, same ? b.corner_to : b.corner_from);
     }
-    for (std::size_t k = i + 1; k < j; ++k) faces.unite(h[i].face, h[k].face);
+    for (std::size_t k = i; k + 1 < j; ++k) faces.unite(h[k].face, h[k + 1].face);
     i = j;
   }
 }
