@@ -48,7 +48,10 @@ void classify_edges(const std::vector<HalfEdge>& h, SurfaceTopology& t, UnionFin
                     UnionFind& faces) {
   for (std::size_t i = 0; i < h.size();) {
     std::size_t j = i;
-    while (j < h.size() && h[j].lo == h[i].lo && h[j].hi == h[i].hi) ++j;
+    while (j < h.size() && h[j].lo == h[i].lo && h[j].hi == h[i].hi) {
+      if (j > i) faces.unite(h[i].face, h[j].face);
+      ++j;
+    }
     ++t.edges;
     const std::size_t count = j - i;
     if (count == 1) ++t.boundary_edges;
@@ -60,7 +63,6 @@ void classify_edges(const std::vector<HalfEdge>& h, SurfaceTopology& t, UnionFin
       corners.unite(a.corner_from, same ? b.corner_from : b.corner_to);
       corners.unite(a.corner_to, same ? b.corner_to : b.corner_from);
     }
-    for (std::size_t k = i; k + 1 < j; ++k) faces.unite(h[k].face, h[k + 1].face);
     i = j;
   }
 }
