@@ -1,7 +1,7 @@
 # Pieces both command-line apps share: terminal progress, option parsing.
-add_library(powercrust_app_common STATIC terminal_progress.cpp options_cli.cpp run_summary.cpp)
+add_library(powercrust_app_common STATIC terminal_progress.cpp options_cli.cpp run_summary.cpp app_main.cpp)
 target_include_directories(powercrust_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(powercrust_app_common PUBLIC PowerCrust::core)
+target_link_libraries(powercrust_app_common PUBLIC PowerCrust::core PRIVATE PowerCrust::mesh)
 if(TARGET CLI11::CLI11)
   target_link_libraries(powercrust_app_common PUBLIC CLI11::CLI11)
 endif()

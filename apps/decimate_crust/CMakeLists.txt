@@ -8,7 +8,7 @@ target_include_directories(crust_decimation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crust_decimation PUBLIC PowerCrust::mesh PRIVATE OpenMeshTools)
 
 add_executable(decimate_crust main.cpp)
-target_link_libraries(decimate_crust PRIVATE crust_decimation)
+target_link_libraries(decimate_crust PRIVATE crust_decimation powercrust_app_common)
 if(TARGET CLI11::CLI11)
   target_link_libraries(decimate_crust PRIVATE CLI11::CLI11)
 endif()

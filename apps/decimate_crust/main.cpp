@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app_main.h"
+
 #include "crust_decimation.h"
 #include "powercrust/error.h"
 #include "powercrust/mesh/atomic_file.h"
@@ -65,23 +67,7 @@ int main(int argc, char** argv) {
                "keeping its face properties"};
   Arguments arguments;
   add_arguments(cli, arguments);
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return cli.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "decimate_crust: %s (see --help)\n", e.what());
-    return 1;
-  }
-  powercrust::mesh::install_interrupt_cleanup();
-  try {
-    return run(arguments);
-  } catch (const powercrust::Error& e) {
-    std::fprintf(stderr, "decimate_crust: %s\n", e.what());
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "decimate_crust: out of memory\n");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "decimate_crust: %s\n", e.what());
-  }
-  return 1;
+  const int parsed = powercrust::app::parse_arguments(cli, argc, argv, "decimate_crust");
+  if (parsed >= 0) return parsed;
+  return powercrust::app::run_guarded("decimate_crust", [&] { return run(arguments); });
 }

@@ -2,14 +2,12 @@
 // powercrust: one point file in, the power crust (a watertight solid) and
 // its medial axis out.
 #include <cstdio>
-#include <new>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
+#include "app_main.h"
 #include "options_cli.h"
-#include "powercrust/error.h"
-#include "powercrust/mesh/atomic_file.h"
 #include "powercrust/mesh/mesh_io.h"
 #include "powercrust/mesh/point_io.h"
 #include "powercrust/mesh/poly_mesh.h"
@@ -68,24 +66,8 @@ int main(int argc, char** argv) {
                "(Amenta, Choi, Kolluri 2001)"};
   Arguments arguments;
   add_arguments(cli, arguments);
-  try {
-    cli.parse(argc, argv);
-    powercrust::app::finish_algorithm_options(cli, arguments.options);
-  } catch (const CLI::CallForHelp& e) {
-    return cli.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "powercrust: %s (see --help)\n", e.what());
-    return 1;
-  }
-  powercrust::mesh::install_interrupt_cleanup();
-  try {
-    return run(arguments);
-  } catch (const powercrust::Error& e) {
-    std::fprintf(stderr, "powercrust: %s\n", e.what());
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "powercrust: out of memory\n");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "powercrust: %s\n", e.what());
-  }
-  return 1;
+  const int parsed = powercrust::app::parse_arguments(cli, argc, argv, "powercrust");
+  if (parsed >= 0) return parsed;
+  powercrust::app::finish_algorithm_options(cli, arguments.options);
+  return powercrust::app::run_guarded("powercrust", [&] { return run(arguments); });
 }

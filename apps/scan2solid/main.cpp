@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app_main.h"
 #include "cli.h"
 #include "options_cli.h"
 #include "output_files.h"
@@ -82,25 +83,9 @@ int main(int argc, char** argv) {
       "watertight solid by the power crust"};
   Arguments arguments;
   scan2solid::app::add_arguments(cli, arguments);
-  try {
-    cli.parse(argc, argv);
-    powercrust::app::finish_algorithm_options(cli, arguments.crust);
-  } catch (const CLI::CallForHelp& e) {
-    return cli.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "scan2solid: %s (see --help)\n", e.what());
-    return 1;
-  }
-  pm::install_interrupt_cleanup();
-  scan2solid::silence_pcl_console();  // errors come back as exceptions, shown below
-  try {
-    return run(arguments);
-  } catch (const powercrust::Error& e) {
-    std::fprintf(stderr, "scan2solid: %s\n", e.what());
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "scan2solid: out of memory\n");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "scan2solid: %s\n", e.what());
-  }
-  return 1;
+  const int parsed = powercrust::app::parse_arguments(cli, argc, argv, "scan2solid");
+  if (parsed >= 0) return parsed;
+  powercrust::app::finish_algorithm_options(cli, arguments.crust);
+  scan2solid::silence_pcl_console();  // errors come back as exceptions
+  return powercrust::app::run_guarded("scan2solid", [&] { return run(arguments); });
 }
