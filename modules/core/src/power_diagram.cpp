@@ -29,6 +29,7 @@ using Weighted_point = Regular::Weighted_point;
 // The largest difference between the powers of x to the cell's balls,
 // relative to their size: 0 for the true power vertex.
 double power_gap(const K::Point_3& x, const Regular::Cell_handle& c) {
+  if (!std::isfinite(x.x()) || !std::isfinite(x.y()) || !std::isfinite(x.z())) return INFINITY;
   double lo = INFINITY, hi = -INFINITY, scale = 0;
   for (int k = 0; k < 4; ++k) {
     const Weighted_point& w = c->vertex(k)->point();
@@ -39,12 +40,33 @@ double power_gap(const K::Point_3& x, const Regular::Cell_handle& c) {
   return (hi - lo) / (scale > 0 ? scale : 1.0);
 }
 
-// CGAL's robust construction guards against flat cells but not against
-// two nearly identical balls in one cell (every polar ball near a sphere's
-// centre is one); where its answer is off the cell's power vertex, the
-// vertex is constructed exactly and rounded.
+// The power vertex in plain floating point, relative to the first point:
+// 2 q_i . y = |q_i|^2 - (w_i - w_0) for q_i = p_i - p_0, by Cramer's rule.
+K::Point_3 fast_power_vertex(const Regular::Cell_handle& c) {
+  const Weighted_point& w0 = c->vertex(0)->point();
+  Eigen::Vector3d q[3];
+  double b[3];
+  for (int i = 0; i < 3; ++i) {
+    const Weighted_point& wi = c->vertex(i + 1)->point();
+    q[i] = Eigen::Vector3d(wi.x() - w0.x(), wi.y() - w0.y(), wi.z() - w0.z());
+    b[i] = q[i].squaredNorm() - (wi.weight() - w0.weight());
+  }
+  const Eigen::Vector3d y =
+      (b[0] * q[1].cross(q[2]) + b[1] * q[2].cross(q[0]) + b[2] * q[0].cross(q[1])) /
+      (2 * q[0].dot(q[1].cross(q[2])));
+  return K::Point_3(w0.x() + y.x(), w0.y() + y.y(), w0.z() + y.z());
+}
+
+// Most cells are well shaped and the fast formula is exact to rounding; its
+// answer is kept when the four powers agree. Otherwise CGAL's robust
+// construction, which guards against flat cells but not against two nearly
+// identical balls in one cell (every polar ball near a sphere's centre is
+// one); where that too is off the cell's power vertex, the vertex is
+// constructed exactly and rounded.
 Point power_vertex(const Regular::Cell_handle& c) {
   static const CGAL::Robust_weighted_circumcenter_filtered_traits_3<K> traits;
+  const K::Point_3 fast = fast_power_vertex(c);
+  if (power_gap(fast, c) < 1e-10) return Point(fast.x(), fast.y(), fast.z());
   const auto& p0 = c->vertex(0)->point(), &p1 = c->vertex(1)->point();
   const auto& p2 = c->vertex(2)->point(), &p3 = c->vertex(3)->point();
   const K::Point_3 x = traits.construct_weighted_circumcenter_3_object()(p0, p1, p2, p3);
@@ -96,15 +118,35 @@ void copy_cells(Regular& rt, PowerDiagram& pd) {
   }
 }
 
-void copy_edges_and_hull(Regular& rt, PowerDiagram& pd) {
-  pd.edges.reserve(rt.number_of_finite_edges());
-  for (const auto& e : rt.finite_edges()) {
-    const auto c = e.first;
-    pd.edges.push_back({c->vertex(e.second)->info(), c->vertex(e.third)->info(), c->info()});
+int edge_slot(int i, int j) {
+  static const int slot[4][4] = {{-1, 0, 1, 2}, {0, -1, 3, 4}, {1, 3, -1, 5}, {2, 4, 5, -1}};
+  return slot[i][j];
+}
+
+// Each finite edge once, with a cell containing it: walking around an edge
+// marks it done in every cell it passes, so every edge is walked once
+// (CGAL's own edge iterator costs as much as the triangulation's copy).
+void collect_edges(PowerDiagram& pd) {
+  std::vector<std::uint8_t> done(pd.cell_poles.size(), 0);
+  for (std::size_t c = 0; c < pd.cell_poles.size(); ++c)
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        const std::int32_t a = pd.cell_poles[c][i], b = pd.cell_poles[c][j];
+        if (a == kInfinite || b == kInfinite || (done[c] >> edge_slot(i, j) & 1)) continue;
+        pd.edges.push_back({a, b, static_cast<std::int32_t>(c)});
+        circulate_edge(pd, a, b, static_cast<std::int32_t>(c), [&](std::int32_t cell) {
+          const auto& v = pd.cell_poles[cell];
+          done[cell] |= std::uint8_t(1u << edge_slot(detail::local_index(v, a), detail::local_index(v, b)));
+        });
+      }
+}
+
+void mark_hull(PowerDiagram& pd) {
+  for (std::size_t c = 0; c < pd.cell_poles.size(); ++c) {
+    if (pd.is_finite(c)) continue;
+    for (std::int32_t v : pd.cell_poles[c])
+      if (v != kInfinite) pd.on_hull[v] = 1;
   }
-  std::vector<Regular::Vertex_handle> hull;
-  rt.adjacent_vertices(rt.infinite_vertex(), std::back_inserter(hull));
-  for (auto v : hull) pd.on_hull[v->info()] = 1;
 }
 
 }  // namespace
@@ -121,7 +163,8 @@ PowerDiagram compute_power_diagram(const std::vector<Point>& centers,
   for (auto v : rt.finite_vertex_handles()) pd.hidden[v->info()] = 0;
   if (rt.dimension() == 3) {
     copy_cells(rt, pd);
-    copy_edges_and_hull(rt, pd);
+    collect_edges(pd);
+    mark_hull(pd);
   } else {
     // Poles all on one plane: no cell has volume, every pole is on the hull.
     for (auto v : rt.finite_vertex_handles()) pd.on_hull[v->info()] = 1;
