@@ -27,6 +27,7 @@ if(POWERCRUST_SANITIZE)
 endif()
 
 include(GNUInstallDirs)
+include(cmake/module_library.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)

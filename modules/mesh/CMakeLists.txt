@@ -1,6 +1,6 @@
 # modules/mesh: point-file readers/writers, the crust and the power shape as
 # OpenMesh meshes, mesh files, atomic writes.
-add_library(powercrust_mesh
+powercrust_module_library(mesh
   src/path_util.cpp
   src/read_error.cpp
   src/number_parse.cpp
@@ -25,14 +25,5 @@ add_library(powercrust_mesh
   src/surface_report.cpp
   src/openmesh_instances.cpp
 )
-add_library(PowerCrust::mesh ALIAS powercrust_mesh)
-set_target_properties(powercrust_mesh PROPERTIES EXPORT_NAME mesh OUTPUT_NAME powercrust_mesh)
-target_include_directories(powercrust_mesh
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # CGAL only for the kd-tree in src/nearest_point.cpp: private.
 target_link_libraries(powercrust_mesh PUBLIC PowerCrust::core OpenMeshCore PRIVATE CGAL::CGAL)
-install(TARGETS powercrust_mesh EXPORT PowerCrustTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
