@@ -2,6 +2,7 @@
 #include "conf_file.h"
 
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,6 +13,10 @@ namespace scan2solid {
 namespace {
 
 namespace fs = std::filesystem;
+
+// conf files round quaternions to about 6 digits; a length further from 1
+// is not a rotation (e.g. a zero quaternion, or columns in the wrong order).
+constexpr double kQuaternionTolerance = 1e-3;
 
 // from_chars, unlike strtod/stream extraction, ignores the C locale.
 bool parse_number(const std::string& word, double& value) {
@@ -33,6 +38,16 @@ ConfScan parse_bmesh(const std::vector<std::string>& words, const std::string& w
   bool ok = words.size() == 9;
   for (int i = 0; ok && i < 7; ++i) ok = parse_number(words[i + 2], v[i]);
   if (!ok) throw powercrust::Error(where + "bmesh needs a file and 7 numbers");
+  // from_chars reads "nan" and "inf", and a zero quaternion would silently
+  // become the identity: both are broken poses (found by tests/fuzz).
+  for (int i = 0; i < 7; ++i) {
+    if (!std::isfinite(v[i])) throw powercrust::Error(where + "bmesh has a non-finite number");
+  }
+  const double length = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]);
+  if (!(std::abs(length - 1) <= kQuaternionTolerance)) {
+    throw powercrust::Error(where + "bmesh quaternion has length " + std::to_string(length) +
+                            ", not 1");
+  }
   ConfScan scan;
   scan.file = words[1];
   scan.path = (folder / words[1]).lexically_normal().string();

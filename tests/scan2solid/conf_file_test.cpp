@@ -59,6 +59,21 @@ TEST(ConfFile, BrokenLineNamesItsNumber) {
   EXPECT_EQ(error_of("camera 0 0 0 0 0 0 1\n"), "bun.conf: no bmesh lines");
 }
 
+// Found by tests/fuzz/fuzz_conf: from_chars accepts "nan"/"inf", and a zero
+// quaternion normalised to nothing and gave the identity.
+TEST(ConfFile, NonFiniteOrNonUnitPoseIsAnError) {
+  EXPECT_EQ(error_of("bmesh a.ply 0 nan 0 0 0 0 1\n"),
+            "bun.conf:1: bmesh has a non-finite number");
+  EXPECT_EQ(error_of("bmesh a.ply 0 0 0 0.1 inf 0 0.9\n"),
+            "bun.conf:1: bmesh has a non-finite number");
+  EXPECT_EQ(error_of("bmesh a.ply 0 0 0 0 0 0 0\n"),
+            "bun.conf:1: bmesh quaternion has length 0.000000, not 1");
+  EXPECT_EQ(error_of("bmesh a.ply 0 0 0 0 0 0 1\nbmesh b.ply 0 0 0 1e200 0 0 1\n"),
+            "bun.conf:2: bmesh quaternion has length inf, not 1");
+  // Six-digit rounding of a unit quaternion is accepted (as in bun.conf).
+  EXPECT_EQ(parse("bmesh a.ply 0 0 0 0.00548449 -0.294635 -0.0038555 0.955586\n").scans.size(), 1u);
+}
+
 TEST(ConfFile, OtherLinesBecomeNotes) {
   const ConfFile conf = parse("bmesh a.ply 0 0 0 0 0 0 1\nmesh zipper.ply\n# a comment\n");
   ASSERT_EQ(conf.scans.size(), 1u);
