@@ -19,11 +19,17 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 option(POWERCRUST_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(POWERCRUST_BUILD_BENCH "Build the benchmarks" ON)
 option(POWERCRUST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(POWERCRUST_FUZZ "Build only the libFuzzer harnesses of tests/fuzz (clang++)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(POWERCRUST_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(POWERCRUST_FUZZ)
+  add_subdirectory(tests/fuzz)  # the readers alone: no CGAL, OpenMesh or PCL
+  return()
 endif()
 
 include(GNUInstallDirs)

@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the build needs, only those missing.
 # Run as root (CI and the project's machines are); uses sudo otherwise.
+#   scripts/install-deps.sh [--clang]   --clang: also clang and its sanitizer
+#                                       and libFuzzer runtime (scripts/fuzz.sh)
 set -euo pipefail
 packages=(cmake g++ make pkg-config libcgal-dev libpcl-dev libopenmesh-dev libeigen3-dev
           libflann-dev libboost-all-dev libtbb-dev libcli11-dev libgtest-dev libbenchmark-dev)
+[ "${1:-}" = --clang ] && packages+=(clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
