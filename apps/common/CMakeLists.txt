@@ -1,7 +1,9 @@
-# Pieces both command-line apps share: terminal progress, option parsing.
-add_library(powercrust_app_common STATIC terminal_progress.cpp options_cli.cpp run_summary.cpp app_main.cpp)
+# Pieces both command-line apps share: terminal progress, option parsing,
+# input options and the memory limit.
+add_library(powercrust_app_common STATIC terminal_progress.cpp options_cli.cpp run_summary.cpp
+            app_main.cpp memory_limit.cpp input_options.cpp)
 target_include_directories(powercrust_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(powercrust_app_common PUBLIC PowerCrust::core PRIVATE PowerCrust::mesh)
+target_link_libraries(powercrust_app_common PUBLIC PowerCrust::core PowerCrust::mesh)
 if(TARGET CLI11::CLI11)
   target_link_libraries(powercrust_app_common PUBLIC CLI11::CLI11)
 endif()

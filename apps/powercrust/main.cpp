@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 
 #include "app_main.h"
+#include "input_options.h"
+#include "memory_limit.h"
 #include "options_cli.h"
 #include "powercrust/mesh/mesh_io.h"
 #include "powercrust/mesh/point_io.h"
@@ -21,7 +23,7 @@ namespace {
 struct Arguments {
   std::string input, output, medial_axis;
   bool quiet = false;
-  bool skip_nonfinite = false;
+  powercrust::app::InputOptions input_options;
   powercrust::Options options;
 };
 
@@ -31,8 +33,7 @@ void add_arguments(CLI::App& cli, Arguments& a) {
   cli.add_option("-o,--output", a.output, "The solid: .ply, .om, .off, .obj or .stl")->required();
   cli.add_option("--mat", a.medial_axis, "The medial axis (power shape): .ply, .om or .off");
   cli.add_flag("-q,--quiet", a.quiet, "Print nothing but errors");
-  cli.add_flag("--skip-nonfinite", a.skip_nonfinite,
-               "Skip points with NaN/Inf coordinates instead of failing");
+  powercrust::app::add_input_options(cli, a.input_options);
   powercrust::app::add_algorithm_options(cli, a.options);
 }
 
@@ -42,10 +43,12 @@ int run(const Arguments& a) {
   if (!a.medial_axis.empty()) pm::check_mesh_output(a.medial_axis);
   powercrust::app::TerminalProgress progress(a.quiet);
 
-  pm::ReadOptions read;
-  read.skip_nonfinite = a.skip_nonfinite;
-  const pm::PointCloudData cloud = pm::read_point_file(a.input, read);
-  progress.note("read " + std::to_string(cloud.points.size()) + " points from " + a.input);
+  const pm::PointCloudData cloud = pm::read_point_file(a.input, a.input_options.read);
+  powercrust::app::check_memory(cloud.points.size(), a.input_options.memory);
+  progress.note("read " + std::to_string(cloud.points.size()) + " points from " + a.input +
+                (cloud.skipped_nonfinite == 0
+                     ? std::string()
+                     : " (" + std::to_string(cloud.skipped_nonfinite) + " non-finite skipped)"));
   const powercrust::Result result = powercrust::reconstruct(cloud.points, a.options,
                                                             progress.callback());
 

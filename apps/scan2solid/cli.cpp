@@ -43,6 +43,7 @@ void add_arguments(CLI::App& cli, Arguments& a) {
   cli.add_option("--json", a.json, "Also write the summary as JSON here");
   cli.add_flag("-q,--quiet", a.quiet, "Print nothing but errors");
   add_pipeline_options(cli, a);
+  powercrust::app::add_input_options(cli, a.input);
   powercrust::app::add_algorithm_options(cli, a.crust);
 }
 

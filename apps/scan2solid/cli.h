@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "input_options.h"
 #include "pipeline.h"
 #include "powercrust/options.h"
 
@@ -19,6 +20,7 @@ struct Arguments {
   bool quiet = false;
   bool no_refine = false;
   PipelineOptions pipeline;
+  powercrust::app::InputOptions input;  // --skip-nonfinite, --max-memory
   powercrust::Options crust;
 };
 

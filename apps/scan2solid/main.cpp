@@ -10,6 +10,7 @@
 
 #include "app_main.h"
 #include "cli.h"
+#include "memory_limit.h"
 #include "options_cli.h"
 #include "output_files.h"
 #include "pcl_console.h"
@@ -31,8 +32,8 @@ using scan2solid::app::Plan;
 using Clock = std::chrono::steady_clock;
 
 // The mesh module reads the scans: PLY with range_grid, or xyz.
-std::vector<powercrust::Point> read_points(const std::string& path) {
-  return pm::read_point_file(path).points;
+scan2solid::PointReader point_reader(const pm::ReadOptions& options) {
+  return [options](const std::string& path) { return pm::read_point_file(path, options).points; };
 }
 
 void apply_arguments(Arguments& a) {
@@ -61,8 +62,10 @@ int run(Arguments& a) {
   scan2solid::RunSummary summary;
   summary.input = plan.input_name;
   scan2solid::PipelineResult scans =
-      scan2solid::run_pipeline(plan.input, read_points, a.pipeline, scan_progress.callback());
+      scan2solid::run_pipeline(plan.input, point_reader(a.input.read), a.pipeline,
+                               scan_progress.callback());
   summary.pipeline = scans.report;
+  powercrust::app::check_memory(scans.points.size(), a.input.memory);
 
   powercrust::app::TerminalProgress crust_progress(a.quiet);
   const powercrust::Result result =
