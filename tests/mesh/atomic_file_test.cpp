@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // AtomicFile and the interrupt cleanup: no partial or stray files.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -73,6 +76,28 @@ TEST(mesh_atomic_file, FailedRenameRemovesTheTemp) {
   AtomicFile file(tmp.path("taken"));
   EXPECT_FALSE(error_message([&] { file.commit(); }).empty());
   EXPECT_EQ(tmp.entries(), std::vector<std::string>{"taken"});
+}
+
+// A SIGKILLed writer leaves its temp; the next write of the target removes
+// it, but not a live process's temp nor another target's.
+TEST(mesh_atomic_file, StaleTempsOfDeadProcessesAreRemovedOnTheNextWrite) {
+  TempDir tmp;
+  const pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  ASSERT_GT(dead, 0);
+  waitpid(dead, nullptr, 0);  // reaped: the pid names no process now
+  const std::string stale = ".out.ply.tmp" + std::to_string(dead) + "-1.ply";
+  const std::string live = ".out.ply.tmp" + std::to_string(getppid()) + "-1.ply";
+  const std::string other = ".other.ply.tmp" + std::to_string(dead) + "-1.ply";
+  for (const std::string& name : {stale, live, other}) write_bytes(tmp.path(name), "partial");
+  {
+    AtomicFile file(tmp.path("out.ply"));
+    std::ofstream(file.temp_path()) << "new\n";
+    file.commit();
+  }
+  std::vector<std::string> expected = {live, other, "out.ply"};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(tmp.entries(), expected);
 }
 
 TEST(mesh_atomic_file, InterruptRemovesLiveTempsAndExits130) {

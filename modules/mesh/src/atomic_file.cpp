@@ -33,6 +33,35 @@ std::string temp_name(const std::string& target) {
          internal::lower_extension(target);
 }
 
+// A process killed by a signal it cannot catch (SIGKILL, the OOM killer)
+// leaves its temporary file. Writing the same target again removes such
+// ".NAME.tmpPID-N.EXT" files of processes that no longer exist; a live
+// process's (or a reused pid's) file is left alone.
+bool is_digits(const std::string& s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
+void remove_stale_temps(const std::string& target) {
+  const std::string prefix = "." + internal::file_name_of(target) + ".tmp";
+  const std::string ext = internal::lower_extension(target);
+  const std::string folder = internal::folder_of(target);
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(folder.empty() ? "." : folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0 || name.size() < prefix.size() + ext.size() ||
+        name.compare(name.size() - ext.size(), ext.size(), ext) != 0)
+      continue;
+    const std::string middle = name.substr(prefix.size(), name.size() - prefix.size() - ext.size());
+    const auto dash = middle.find('-');
+    if (dash == std::string::npos || !is_digits(middle.substr(0, dash)) ||
+        !is_digits(middle.substr(dash + 1)) || dash > 9)
+      continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(middle.substr(0, dash)));
+    if (pid <= 0 || pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH) continue;
+    std::filesystem::remove(entry.path(), ec);
+  }
+}
+
 extern "C" void on_interrupt(int) {
   internal::remove_registered_temps();
   ::_exit(130);
@@ -42,6 +71,7 @@ extern "C" void on_interrupt(int) {
 
 AtomicFile::AtomicFile(std::string target) : target_(std::move(target)) {
   if (internal::file_name_of(target_).empty()) cannot_write(target_, "no file name");
+  remove_stale_temps(target_);
   // Creating the file now (exclusively) claims the name and finds a missing
   // or read-only folder before any work is done.
   for (int attempt = 0;; ++attempt) {

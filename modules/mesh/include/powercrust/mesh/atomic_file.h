@@ -13,7 +13,9 @@ class AtomicFile {
   // Creates an empty temporary file in the target's folder, named
   // ".NAME.tmpPID-N.EXT" so that it keeps the target's extension (OpenMesh
   // picks its writer by extension). Throws powercrust::Error("cannot write
-  // TARGET: reason") if the folder is missing or not writable.
+  // TARGET: reason") if the folder is missing or not writable. First removes
+  // the temporary files of this target left by processes that no longer
+  // exist (killed by SIGKILL, which no handler can catch).
   explicit AtomicFile(std::string target);
   ~AtomicFile();  // removes the temporary file unless commit() succeeded
   AtomicFile(const AtomicFile&) = delete;
