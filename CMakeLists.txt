@@ -28,6 +28,7 @@ if(POWERCRUST_SANITIZE)
 endif()
 
 if(POWERCRUST_FUZZ)
+  enable_testing()
   add_subdirectory(tests/fuzz)  # the readers alone: no CGAL, OpenMesh or PCL
   return()
 endif()

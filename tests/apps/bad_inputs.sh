@@ -73,8 +73,11 @@ printf 'hello world\nthis is not a point file\n' >in/words.xyz
 { head -n 10 in/sphere.xyz; echo "0.1 0.2 1e999"; } >in/overflow.xyz
 { head -n 10 in/sphere.xyz; echo "0.1 0.2"; } >in/two_columns.xyz
 printf 'nan nan nan\ninf 0 0\n' >in/all_nan.xyz
-head -c 3000 /dev/urandom >in/random.ply
-head -c 3000 /dev/urandom >in/random.xyz
+random_bytes() {  # random_bytes N SEED: N bytes, the same on every run
+  LC_ALL=C awk -v n="$1" -v seed="$2" 'BEGIN { srand(seed); for (i = 0; i < n; i++) printf "%c", int(rand() * 256) }'
+}
+random_bytes 3000 1 >in/random.ply
+random_bytes 3000 2 >in/random.xyz
 printf '1 2 3\n' >in/one.xyz
 printf '0 0 0\n1 0 0\n0 1 0\n' >in/three.xyz
 printf '0 0 0\n1 0 0\n0 1 0\n0 0 1\n' >in/four.xyz
@@ -157,7 +160,7 @@ printf 'bmesh scan.xyz 1 2 3\n' >in/short_bmesh.conf
 printf 'bmesh scan.xyz 0 nan 0 0 0 0 1\n' >in/nan_pose.conf
 printf 'bmesh scan.xyz 0 0 0 0 0 0 0\n' >in/zero_quaternion.conf
 printf 'bmesh random.xyz 0 0 0 0 0 0 1\n' >in/garbage_scan.conf
-head -c 2000 /dev/urandom >in/random.conf
+random_bytes 2000 3 >in/random.conf
 : >in/empty.conf
 o=(-o out/solid.obj -q)
 run error "conf: missing file" "$S" in/nope.conf "${o[@]}"

@@ -34,7 +34,6 @@ foreach(lib fuzz_point_readers fuzz_conf_parser)
 endforeach()
 target_include_directories(fuzz_conf_parser PUBLIC ${PROJECT_SOURCE_DIR}/apps/scan2solid)
 
-enable_testing()
 set(FUZZ_SECONDS 20 CACHE STRING "Seconds per harness for the ctest fuzz runs")
 foreach(reader xyz ply conf)
   set(harness fuzz_${reader})
