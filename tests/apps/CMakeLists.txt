@@ -1,4 +1,10 @@
 # Command-line behaviour of the apps, run as real processes.
+
+# apps/common pieces that can be tested without a process.
+if(TARGET powercrust_app_common)
+  powercrust_add_test(app_common_tests memory_limit_test.cpp)
+  target_link_libraries(app_common_tests PRIVATE powercrust_app_common)
+endif()
 if(TARGET powercrust)
   add_test(NAME powercrust_cli
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/powercrust_cli.sh $<TARGET_FILE:powercrust>)
