@@ -21,6 +21,11 @@ void add_basic_options(CLI::App& cli, Options& o) {
                  "Merge crust vertices closer than this fraction of the bounding-box diagonal")
       ->check(CLI::Range(0.0, 1e-3))
       ->capture_default_str();
+  cli.add_option("--pole-thinning", o.pole_thinning,
+                 "Drop poles inside a larger pole grown by this times the local spacing "
+                 "(0 = keep all poles)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   cli.add_option("--threads", o.threads, "Worker threads (0 = all cores)")->capture_default_str();
 }
 

@@ -7,8 +7,8 @@ void print_summary(const Result& r, const SurfaceTopology& t, std::FILE* out) {
   const Statistics& s = r.stats;
   std::fprintf(out, "samples           %zu (%zu duplicates merged)\n", s.samples,
                s.duplicates_merged);
-  std::fprintf(out, "poles             %zu (%zu inner, %zu outer, %zu hidden)\n", s.poles,
-               s.inner_poles, s.outer_poles, s.hidden_poles);
+  std::fprintf(out, "poles             %zu (%zu inner, %zu outer, %zu hidden; %zu thinned)\n",
+               s.poles, s.inner_poles, s.outer_poles, s.hidden_poles, s.poles_thinned);
   std::fprintf(out, "crust             %zu vertices, %zu faces (%zu welded, %zu dropped)\n",
                s.crust_vertices, s.crust_faces, s.crust_vertices_welded,
                s.degenerate_faces_dropped);

@@ -3,6 +3,7 @@ powercrust_module_library(core
   src/options.cpp
   src/input_preparation.cpp
   src/delaunay_poles.cpp
+  src/pole_thinning.cpp
   src/power_diagram.cpp
   src/labeling.cpp
   src/crust_extraction.cpp

@@ -72,6 +72,7 @@ TEST_P(CrustOnShape, IsClosedOrientedManifoldNearTheSurface) {
   const MeshDistance to_crust(triangulate(r.crust));
   EXPECT_LT(distances(samples, to_crust).max, 0.005 * diag) << "samples lie on the crust";
   EXPECT_LT(hausdorff(r.crust, reference, 100000), 0.01 * diag);
+  EXPECT_LE(r.crust.faces.size(), 10 * samples.size()) << "crust faces per sample";
 }
 
 INSTANTIATE_TEST_SUITE_P(

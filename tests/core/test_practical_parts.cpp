@@ -136,7 +136,10 @@ namespace {
 
 TEST(Simplification, RemovesMostOfTheMedialAxisAndKeepsASolid) {
   const auto pts = bumpy().sample(8000, Density::Uniform, 3);
-  const Result full = reconstruct(pts);
+  // Against the paper's unsimplified power shape: every pole kept.
+  Options all_poles;
+  all_poles.pole_thinning = 0;
+  const Result full = reconstruct(pts, all_poles);
   Options o;
   o.simplify_epsilon = 0.1;
   o.simplify_delta = 0.02;

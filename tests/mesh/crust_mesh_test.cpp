@@ -156,7 +156,19 @@ TEST_F(mesh_crust, FanTriangulationIntoTriMeshStaysClosed) {
   for (const auto f : mesh().faces()) {
     std::vector<TriMesh::VertexHandle> c;
     for (const auto v : mesh().fv_range(f)) c.push_back(tri.vertex_handle(v.idx()));
-    for (std::size_t k = 1; k + 1 < c.size(); ++k) ASSERT_TRUE(tri.add_face(c[0], c[k], c[k + 1]).is_valid());
+    // Two faces may share two corners that neither joins by an edge; a fan
+    // from such a corner would double an edge, so start at a free corner.
+    const std::size_t n = c.size();
+    std::size_t apex = 0;
+    auto fan_is_free = [&](std::size_t a) {
+      for (std::size_t k = 2; k + 1 < n; ++k)
+        if (tri.find_halfedge(c[a], c[(a + k) % n]).is_valid()) return false;
+      return true;
+    };
+    while (apex < n && !fan_is_free(apex)) ++apex;
+    ASSERT_LT(apex, n) << "face " << f.idx() << " has no corner to fan from";
+    for (std::size_t k = 1; k + 1 < n; ++k)
+      ASSERT_TRUE(tri.add_face(c[apex], c[(apex + k) % n], c[(apex + k + 1) % n]).is_valid());
     expected += c.size() - 2;
   }
   EXPECT_EQ(tri.n_faces(), expected);

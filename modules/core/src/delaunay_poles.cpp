@@ -13,6 +13,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include "internal/pole_set.h"
+#include "internal/pole_thinning.h"
 #include "internal/skinnyness_test.h"
 
 namespace powercrust::internal {
@@ -152,17 +153,22 @@ void apply_noise_test(const std::vector<Point>& samples, const VoronoiVertices& 
   }
 }
 
+// Over the cells' six edges rather than dt.finite_edges(): CGAL's edge
+// iterator circulates each edge to find its canonical cell, quadratic in
+// the degree of edges that hundreds of tetrahedra share (a torus's hole).
 std::vector<double> nearest_sample_distances(const Delaunay& dt, std::size_t n) {
-  std::vector<double> nearest(n, std::numeric_limits<double>::infinity());
-  for (const auto& e : dt.finite_edges()) {
-    const std::int32_t a = e.first->vertex(e.second)->info(), b = e.first->vertex(e.third)->info();
-    if (a == kCorner || b == kCorner) continue;
-    const double d = std::sqrt(CGAL::squared_distance(e.first->vertex(e.second)->point(),
-                                                      e.first->vertex(e.third)->point()));
-    nearest[a] = std::min(nearest[a], d);
-    nearest[b] = std::min(nearest[b], d);
-  }
-  return nearest;
+  std::vector<double> nearest2(n, std::numeric_limits<double>::infinity());
+  for (auto c : dt.finite_cell_handles())
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        const std::int32_t a = c->vertex(i)->info(), b = c->vertex(j)->info();
+        if (a == kCorner || b == kCorner) continue;
+        const double d2 = CGAL::squared_distance(c->vertex(i)->point(), c->vertex(j)->point());
+        nearest2[a] = std::min(nearest2[a], d2);
+        nearest2[b] = std::min(nearest2[b], d2);
+      }
+  for (double& d : nearest2) d = std::sqrt(d);
+  return nearest2;
 }
 
 // A Voronoi vertex chosen by several samples becomes one pole.
@@ -236,6 +242,7 @@ PoleSet compute_poles(const std::vector<Point>& samples, const Eigen::AlignedBox
   poles.discarded_by_noise_test = chosen - poles.size();
   poles.sample_spacing = nearest_sample_distances(dt, samples.size());
   index_pole_samples(poles);
+  poles.thinned = thin_contained_poles(poles, samples, options.pole_thinning);
   report(progress, Phase::Poles, 1.0);
   return poles;
 }

@@ -29,6 +29,8 @@ void validate(const Options& o) {
     throw Error("simplification epsilon and delta must be finite numbers >= 0");
   if (o.simplify_delta > 0.0 && o.simplify_epsilon <= 0.0)
     throw Error("simplification delta needs an epsilon > 0");
+  if (!(o.pole_thinning >= 0.0 && o.pole_thinning <= 1.0))
+    throw Error("pole_thinning must be in [0, 1], got " + std::to_string(o.pole_thinning));
   if (!(o.weld_tolerance >= 0.0 && o.weld_tolerance <= 1e-3))
     throw Error("weld_tolerance must be in [0, 1e-3], got " + std::to_string(o.weld_tolerance));
 }

@@ -104,6 +104,7 @@ void copy_poles(const internal::PoleSet& ps, const FinalBalls& fb,
   r.stats.poles = ps.size();
   r.stats.poles_discarded_noise = ps.discarded_by_noise_test;
   r.stats.samples_without_poles = ps.samples_without_poles;
+  r.stats.poles_thinned = ps.thinned;
 }
 
 internal::FaceFilter hole_filter(const internal::PoleSet& poles, const FinalBalls& fb,

@@ -60,6 +60,7 @@ struct Statistics {
   std::size_t power_cells = 0;         // finite regular-triangulation cells
   std::size_t poles_discarded_noise = 0;   // §6.1 skinnyness test
   std::size_t samples_without_poles = 0;   // §6.2 both poles discarded
+  std::size_t poles_thinned = 0;           // inside a larger pole (Options::pole_thinning)
   std::size_t faces_omitted_holes = 0;     // §7.1
   std::size_t balls_dropped_offset = 0;    // §7.2 radius <= 0
   std::size_t poles_unstable = 0;          // §7.3 epsilon

@@ -35,6 +35,7 @@ struct PoleSet {
   std::size_t delaunay_cells = 0;
   std::size_t discarded_by_noise_test = 0;  // Voronoi vertices no sample kept as a pole
   std::size_t samples_without_poles = 0;
+  std::size_t thinned = 0;  // contained in a larger pole (pole_thinning)
 
   std::size_t size() const { return centers.size(); }
 };

@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Redundant poles, removed before the power diagram is built.
+//
+// On a tube the inner poles are thousands of nearly equal balls along the
+// core curve (and the outer poles in a torus's hole thousands of nearly
+// equal balls on its axis). Their power cells become thin wedges and bands
+// that cross each other, and the regular triangulation and the crust grow
+// with the product of the two counts. A ball B goes when a larger kept ball
+// A does its job:
+//  - B lies inside A grown by kContainmentSlack * r_B. Then the two balls
+//    intersect more deeply than any deep-intersection threshold, so the
+//    labeling of Fig. 8 would give them the same label, and the union of
+//    balls barely changes. (Opposite poles of one surface patch cannot pass:
+//    B would have to reach across the surface into A.)
+//  - every sample on B's surface is within factor * its nearest-neighbour
+//    spacing of A's surface, so the crust still passes that close to every
+//    sample B was there for.
+// Largest balls first, as in §7.3's redundancy pass; the samples of B are
+// handed to A for the labeling's opposite-pole evidence.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <unordered_map>
+#include <vector>
+
+#include "internal/pole_thinning.h"
+
+namespace powercrust::internal {
+namespace {
+
+constexpr double kContainmentSlack = 0.2;
+
+// Kept balls bucketed by radius octave (level = binary exponent of the
+// radius) and, within a level, by centre in cubes of side
+// 4 * kContainmentSlack * 2^level. A ball looks for containers in its own
+// octave and the next one, within kContainmentSlack * 2^(level+1) of its
+// centre (8 cubes per level). A container farther away or much larger is
+// missed, which keeps a ball that could have gone, never the reverse. So
+// is any but the kTriesPerCube most recently kept (the smallest) balls of a
+// cube: far outside a convex surface, thousands of huge outer balls share
+// one cube without any containing another.
+class KeptBallGrid {
+ public:
+  static constexpr int kTriesPerCube = 16;
+
+  explicit KeptBallGrid(std::size_t capacity) : next_(capacity, -1) { heads_.reserve(capacity); }
+
+  void insert(std::int32_t ball, const Point& c, double radius) {
+    const int level = std::ilogb(radius);
+    const Key key = cell_key(level, c, Eigen::Vector3d::Zero());
+    auto [it, fresh] = heads_.try_emplace(key, ball);
+    if (!fresh) next_[ball] = it->second, it->second = ball;
+  }
+
+  template <class Accept>  // Accept(ball) -> true: stop, that ball
+  std::int32_t find(const Point& c, double radius, Accept&& accept) const {
+    const int level = std::ilogb(radius);
+    const double reach = kContainmentSlack * std::ldexp(2.0, level);
+    for (int l = level; l <= level + 1; ++l)
+      for (int corner = 0; corner < 8; ++corner) {
+        const Eigen::Vector3d offset((corner & 1) ? reach : -reach, (corner & 2) ? reach : -reach,
+                                     (corner & 4) ? reach : -reach);
+        const auto it = heads_.find(cell_key(l, c, offset));
+        if (it == heads_.end()) continue;
+        int tried = 0;
+        for (std::int32_t b = it->second; b >= 0 && tried < kTriesPerCube; b = next_[b], ++tried)
+          if (accept(b)) return b;
+      }
+    return -1;
+  }
+
+ private:
+  struct Key {
+    std::int64_t i, j, k;
+    int level;
+    bool operator==(const Key& o) const {
+      return i == o.i && j == o.j && k == o.k && level == o.level;
+    }
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& key) const {
+      std::uint64_t h = static_cast<std::uint64_t>(key.level) * 0x9E3779B97F4A7C15ull;
+      for (std::int64_t v : {key.i, key.j, key.k})
+        h = (h ^ static_cast<std::uint64_t>(v)) * 0xBF58476D1CE4E5B9ull;
+      return static_cast<std::size_t>(h ^ (h >> 31));
+    }
+  };
+  // The cube of `level` holding c + offset; `offset` picks one of the 8
+  // cubes (side 2 * reach) that together cover the query's reach.
+  static Key cell_key(int level, const Point& c, const Eigen::Vector3d& offset) {
+    const double side = 4 * kContainmentSlack * std::ldexp(1.0, level);
+    auto index = [side](double x) {
+      return static_cast<std::int64_t>(std::clamp(std::floor(x / side), -4e18, 4e18));
+    };
+    return {index(c.x() + offset.x()), index(c.y() + offset.y()), index(c.z() + offset.z()),
+            level};
+  }
+  std::unordered_map<Key, std::int32_t, KeyHash> heads_;
+  std::vector<std::int32_t> next_;
+};
+
+struct ThinningTest {
+  const PoleSet& poles;
+  const std::vector<Point>& samples;
+  double factor;
+
+  // Can kept ball a stand in for ball b?
+  bool covers(std::int32_t a, std::int32_t b) const {
+    const Point& ca = poles.centers[a];
+    const double ra = poles.radii[a], rb = poles.radii[b];
+    if ((ca - poles.centers[b]).norm() + rb > ra + kContainmentSlack * rb) return false;
+    for (std::int32_t s : poles.ball_samples[b]) {
+      if (s == kNoPole) continue;
+      const double gap = (samples[s] - ca).norm() - ra;
+      if (gap > factor * poles.sample_spacing[s]) return false;
+    }
+    return true;
+  }
+};
+
+// Per pole: itself if kept, else the kept pole that stands in for it.
+std::vector<std::int32_t> find_containers(const PoleSet& poles, const std::vector<Point>& samples,
+                                          double factor) {
+  const std::size_t n = poles.size();
+  std::vector<std::int32_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::int32_t a, std::int32_t b) { return poles.radii[a] > poles.radii[b]; });
+  const ThinningTest test{poles, samples, factor};
+  KeptBallGrid grid(n);
+  std::vector<std::int32_t> container(n, -1);
+  for (std::int32_t p : order) {
+    const double r = poles.radii[p];
+    const bool can_go = !poles.touches_box[p] && r > 0 && std::isfinite(r);
+    const std::int32_t q =
+        can_go ? grid.find(poles.centers[p], r, [&](std::int32_t a) { return test.covers(a, p); })
+               : -1;
+    container[p] = q >= 0 ? q : p;
+    if (q < 0 && r > 0 && std::isfinite(r)) grid.insert(p, poles.centers[p], r);
+  }
+  return container;
+}
+
+}  // namespace
+
+std::size_t thin_contained_poles(PoleSet& poles, const std::vector<Point>& samples,
+                                 double factor) {
+  if (factor <= 0 || poles.size() == 0) return 0;
+  const std::vector<std::int32_t> container = find_containers(poles, samples, factor);
+  std::vector<std::int32_t> new_index(poles.size(), kNoPole);
+  std::size_t kept = 0;
+  for (std::size_t p = 0; p < poles.size(); ++p)
+    if (container[p] == static_cast<std::int32_t>(p)) {
+      new_index[p] = static_cast<std::int32_t>(kept);
+      poles.centers[kept] = poles.centers[p];
+      poles.radii[kept] = poles.radii[p];
+      poles.touches_box[kept] = poles.touches_box[p];
+      poles.ball_samples[kept] = poles.ball_samples[p];
+      ++kept;
+    }
+  const std::size_t dropped = poles.size() - kept;
+  poles.centers.resize(kept);
+  poles.radii.resize(kept);
+  poles.touches_box.resize(kept);
+  poles.ball_samples.resize(kept);
+  for (auto& sp : poles.sample_poles) {
+    for (std::int32_t& p : sp)
+      if (p != kNoPole) p = new_index[container[p]];
+    if (sp[0] == sp[1]) sp[1] = kNoPole;  // both poles in one ball: keep one
+  }
+  index_pole_samples(poles);
+  return dropped;
+}
+
+}  // namespace powercrust::internal
