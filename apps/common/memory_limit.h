@@ -12,8 +12,8 @@ namespace powercrust::app {
 // Peak memory of powercrust::reconstruct per input point, measured with
 // build/bin/powercrust_bench (README "Benchmark": 3.3-4.5 KB per point on
 // ellipsoids and bumpy spheres of 10k-100k points) and the 1M ellipsoid
-// (3.25 GB). Tubes need more (a torus ~30 KB per point): an estimate, not a
-// bound.
+// (3.25 GB). An estimate, not a bound: other shapes may need more (a torus
+// took ~30 KB per point before pole thinning).
 constexpr std::uint64_t kPeakBytesPerPoint = 4608;  // 4.5 KB
 
 struct MemoryLimit {
