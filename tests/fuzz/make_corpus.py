@@ -66,3 +66,6 @@ with open(os.path.join(data, "bun.conf"), "rb") as f:
     write("conf/bun.conf", f.read())
 write("conf/small.conf", b"# two scans\ncamera 0 0 0 0 0 0 1\nmesh x.ply\n"
       b"bmesh a.ply 0 0 0 0 0 0 1\nbmesh b.ply 1e-3 -2 3.5 0.1 0.2 0.3 0.9\n")
+# The poses fuzz_conf found accepted before the fix (an error now).
+write("conf/regress_nonfinite_pose.conf", b"bmesh a.ply 1e-3 -2 3.5 0.1 inf 0. 0.9\n"
+      b"bmesh b.ply 0 0 0 0 0 0 0\nbmesh c.ply nan 0 0 0 0 0 1\n")
