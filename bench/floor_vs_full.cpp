@@ -8,11 +8,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,6 +24,8 @@
 #include <CGAL/Regular_triangulation_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include "powercrust/mesh/poly_mesh.h"
+#include "powercrust/progress.h"
 #include "powercrust/reconstruct.h"
 
 namespace {
@@ -103,49 +108,141 @@ double peak_kb() {
   return double(u.ru_maxrss);
 }
 
-// Runs one measurement in a child; returns {seconds, peak KB}.
+// What a child reports: total seconds, peak KB, then per-phase seconds
+// (Phase order) and the OpenMesh mesh building.
+constexpr int kMeshSlot = powercrust::kPhaseCount;
+using Report = std::array<double, 3 + powercrust::kPhaseCount>;
+
+// Runs one measurement in a child, so that its peak memory is its own.
 template <class F>
-std::pair<double, double> in_child(F&& f) {
+Report in_child(F&& f) {
+  Report r;
+  r.fill(-1);
   int fd[2];
-  if (pipe(fd) != 0) return {-1, -1};
+  if (pipe(fd) != 0) return r;
   const pid_t pid = fork();
   if (pid == 0) {
     close(fd[0]);
-    const double r[2] = {f(), peak_kb()};
-    if (write(fd[1], r, sizeof r) != sizeof r) _exit(1);
+    Report mine = f();
+    mine[1] = peak_kb();
+    if (write(fd[1], mine.data(), sizeof mine) != sizeof mine) _exit(1);
     _exit(0);
   }
   close(fd[1]);
-  double r[2] = {-1, -1};
-  if (read(fd[0], r, sizeof r) != sizeof r) r[0] = r[1] = -1;
+  if (read(fd[0], r.data(), sizeof r) != sizeof r) r.fill(-1);
   close(fd[0]);
   waitpid(pid, nullptr, 0);
-  return {r[0], r[1]};
+  return r;
+}
+
+Report floor_run(const std::vector<Point>& pts) {
+  Report r;
+  r.fill(0);
+  r[0] = floor_seconds(pts);
+  return r;
+}
+
+// The whole reconstruction plus the OpenMesh crust and medial axis meshes.
+Report full_run(const std::vector<Point>& pts) {
+  Report r;
+  r.fill(0);
+  const auto t0 = std::chrono::steady_clock::now();
+  const powercrust::Result result = powercrust::reconstruct(pts);
+  const auto t1 = std::chrono::steady_clock::now();
+  const auto crust = powercrust::mesh::crust_mesh(result);
+  const auto axis = powercrust::mesh::medial_axis_mesh(result);
+  r[0] = seconds_since(t0);
+  for (int p = 0; p < powercrust::kPhaseCount; ++p) r[2 + p] = result.stats.phase_seconds[p];
+  r[2 + kMeshSlot] = seconds_since(t1);
+  return r;
+}
+
+struct Arguments {
+  std::vector<std::size_t> sizes;
+  std::vector<std::string> shapes{"ellipsoid", "bumpy", "torus"};
+  std::size_t floor_limit = SIZE_MAX;  // above this, the floor is not run
+  std::size_t floor_limit_torus = 30000;
+};
+
+[[noreturn]] void usage(const std::string& problem) {
+  std::fprintf(stderr, "powercrust_bench: %s\nusage: powercrust_bench [--shapes a,b,...] "
+               "[--floor-limit N] [--torus-floor-limit N] [N...]   (shapes: ellipsoid bumpy torus)\n",
+               problem.c_str());
+  std::exit(2);
+}
+
+std::size_t parse_count(const std::string& text) {
+  char* end = nullptr;
+  const unsigned long long n = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || n < 10) usage("not a point count >= 10: '" + text + "'");
+  return n;
+}
+
+Arguments parse(int argc, char** argv) {
+  Arguments a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--shapes" && i + 1 < argc) {
+      a.shapes.clear();
+      std::stringstream list(argv[++i]);
+      for (std::string s; std::getline(list, s, ',');) {
+        if (s != "ellipsoid" && s != "bumpy" && s != "torus") usage("unknown shape '" + s + "'");
+        a.shapes.push_back(s);
+      }
+    } else if (arg == "--floor-limit" && i + 1 < argc) {
+      a.floor_limit = parse_count(argv[++i]);
+    } else if (arg == "--torus-floor-limit" && i + 1 < argc) {
+      a.floor_limit_torus = parse_count(argv[++i]);
+    } else if (!arg.empty() && arg[0] == '-') {
+      usage("unknown option '" + arg + "'");
+    } else {
+      a.sizes.push_back(parse_count(arg));
+    }
+  }
+  if (a.sizes.empty()) a.sizes = {10000, 100000};
+  return a;
+}
+
+void print_header() {
+  std::printf("%-9s %8s %8s %8s %6s %7s %7s |", "shape", "points", "floor s", "full s", "ratio",
+              "floorB", "fullB");
+  for (const char* name : {"prep", "DT", "poles", "PD", "label", "refine", "crust", "shape", "mesh"})
+    std::printf(" %6s", name);
+  std::printf("\n");
+}
+
+void print_row(const std::string& shape, std::size_t n, const Report& floor, const Report& full) {
+  const bool has_floor = floor[0] >= 0;
+  std::printf("%-9s %8zu ", shape.c_str(), n);
+  if (has_floor) std::printf("%8.2f ", floor[0]);
+  else std::printf("%8s ", "-");
+  std::printf("%8.2f ", full[0]);
+  if (has_floor) std::printf("%6.2f %7.0f ", full[0] / floor[0], floor[1] * 1024 / double(n));
+  else std::printf("%6s %7s ", "-", "-");
+  std::printf("%7.0f |", full[1] * 1024 / double(n));
+  for (int p = 0; p <= kMeshSlot; ++p) std::printf(" %6.2f", full[2 + p]);
+  std::printf("\n");
+  std::fflush(stdout);
 }
 
 }  // namespace
 
-// usage: powercrust_bench [N...] (default 10000 100000); shapes ellipsoid, bumpy, torus.
+// usage: powercrust_bench [--shapes ...] [N...] (default 10000 100000).
+// The torus's floor (every pole in the regular triangulation) grows
+// super-linearly; above --torus-floor-limit points it is not run ("-"), nor
+// any floor above --floor-limit (10M points: the floor needs ~25 GB).
 int main(int argc, char** argv) {
-  std::vector<std::size_t> sizes;
-  for (int i = 1; i < argc; ++i) sizes.push_back(std::strtoul(argv[i], nullptr, 10));
-  if (sizes.empty()) sizes = {10000, 100000};
-  std::printf("%-10s %9s %9s %9s %7s %12s %12s\n", "shape", "points", "floor s", "full s",
-              "ratio", "floor B/pt", "full B/pt");
-  for (const char* shape : {"ellipsoid", "bumpy", "torus"})
-    for (std::size_t n : sizes) {
-      if (std::string(shape) == "torus" && n > 30000) continue;  // tubes: see issue 7
+  const Arguments args = parse(argc, argv);
+  print_header();
+  for (const std::string& shape : args.shapes)
+    for (std::size_t n : args.sizes) {
       const auto pts = sample(shape, n);
-      const auto floor = in_child([&] { return floor_seconds(pts); });
-      const auto full = in_child([&] {
-        const auto t0 = std::chrono::steady_clock::now();
-        powercrust::reconstruct(pts);
-        return seconds_since(t0);
-      });
-      std::printf("%-10s %9zu %9.2f %9.2f %7.2f %12.0f %12.0f\n", shape, n, floor.first,
-                  full.first, full.first / floor.first, floor.second * 1024 / double(n),
-                  full.second * 1024 / double(n));
-      std::fflush(stdout);
+      Report floor;
+      floor.fill(-1);
+      if (n <= args.floor_limit && (shape != "torus" || n <= args.floor_limit_torus))
+        floor = in_child([&] { return floor_run(pts); });
+      const Report full = in_child([&] { return full_run(pts); });
+      print_row(shape, n, floor, full);
     }
   return 0;
 }

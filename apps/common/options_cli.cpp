@@ -26,7 +26,7 @@ void add_basic_options(CLI::App& cli, Options& o) {
                  "(0 = keep all poles)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  cli.add_option("--threads", o.threads, "Worker threads (0 = all cores)")->capture_default_str();
+  cli.add_option("--threads", o.threads, "Worker threads (0 = all cores; accepted, no phase runs in parallel yet)")->capture_default_str();
 }
 
 void add_practical_options(CLI::App& cli, Options& o) {

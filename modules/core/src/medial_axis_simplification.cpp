@@ -14,9 +14,10 @@ namespace {
 // The largest distance between two samples on the ball; a ball touching a
 // box corner reaches far outside the samples and counts as stable.
 double contact_spread(const std::array<std::int32_t, 4>& on_ball, const std::vector<Point>& s) {
+  for (std::int32_t v : on_ball)
+    if (v == kNoPole) return std::numeric_limits<double>::infinity();
   double spread = 0;
   for (int i = 0; i < 4; ++i) {
-    if (on_ball[i] == kNoPole) return std::numeric_limits<double>::infinity();
     for (int j = i + 1; j < 4; ++j)
       spread = std::max(spread, (s[on_ball[i]] - s[on_ball[j]]).norm());
   }
