@@ -9,12 +9,13 @@
 
 namespace powercrust::app {
 
-// Peak memory of powercrust::reconstruct per input point, measured with
-// build/bin/powercrust_bench (README "Benchmark": 3.3-4.5 KB per point on
-// ellipsoids and bumpy spheres of 10k-100k points) and the 1M ellipsoid
-// (3.25 GB). An estimate, not a bound: other shapes may need more (a torus
-// took ~30 KB per point before pole thinning).
-constexpr std::uint64_t kPeakBytesPerPoint = 4608;  // 4.5 KB
+// Peak memory of a run per input point, measured with pole thinning on
+// (build/bin/powercrust_bench, README "Benchmark": reconstruction plus the
+// OpenMesh meshes 1.24-1.6 KB per point on ellipsoids and bumpy spheres of
+// 100k-10M points, 2.2-2.6 KB on tori; the powercrust app on 300k points:
+// 1.1 KB ellipsoid, 2.35 KB torus). An estimate between the two, not a
+// bound: shapes with many tubes need more.
+constexpr std::uint64_t kPeakBytesPerPoint = 2048;  // 2 KB
 
 struct MemoryLimit {
   bool given = false;       // --max-memory was given

@@ -46,7 +46,7 @@ TEST(app_memory_limit, RefusesWithTheEstimateInOneLine) {
     message = e.what();
   }
   EXPECT_EQ(message,
-            "1000 points need about 4.4 MiB (4.5 KiB per point), more than 1.0 KiB "
+            "1000 points need about 2.0 MiB (2.0 KiB per point), more than 1.0 KiB "
             "(--max-memory); --max-memory SIZE sets the limit, 0 for none");
   limit.bytes = 1000 * kPeakBytesPerPoint;  // exactly enough
   EXPECT_NO_THROW(check_memory(1000, limit));
@@ -59,8 +59,8 @@ TEST(app_memory_limit, DefaultLimitIsTheAvailableMemory) {
   const std::uint64_t room = available_memory(source);
   EXPECT_GT(room, 0u);
   EXPECT_FALSE(source.empty());
-  EXPECT_NO_THROW(check_memory(100, MemoryLimit{}));  // 450 KB fit anywhere a test runs
-  // A billion points (4.5 TB) fit nowhere this test runs.
+  EXPECT_NO_THROW(check_memory(100, MemoryLimit{}));  // 200 KB fit anywhere a test runs
+  // A billion points (2 TB) fit nowhere this test runs.
   EXPECT_THROW(check_memory(1000000000, MemoryLimit{}), Error);
 }
 

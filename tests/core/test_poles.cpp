@@ -45,11 +45,30 @@ TEST(Poles, EverySampleHasOneInnerAndOneOuterPole) {
 }
 
 TEST(Poles, PolarBallsAreEmptyAndTouchTheirSamples) {
-  const Result r = reconstruct(sphere().sample(2000, Density::Uniform, 9));
+  const auto samples = sphere().sample(2000, Density::Uniform, 9);
+  Options every_pole;
+  every_pole.pole_thinning = 0;
+  const Result r = reconstruct(samples, every_pole);
   for (std::size_t p = 0; p < r.poles.size(); ++p)
     for (Index k = r.pole_sample_offsets[p]; k < r.pole_sample_offsets[p + 1]; ++k) {
       const double d = (r.samples[r.pole_samples[k]] - r.poles[p].center).norm();
       ASSERT_NEAR(d, r.poles[p].radius, 1e-9 * (1 + r.poles[p].radius));
+    }
+}
+
+// A thinned pole's samples go to a ball that stands in for it: still empty
+// (no sample inside), and within pole_thinning x the spacing of its surface.
+TEST(Poles, HandedOverSamplesLieJustOutsideTheirNewBall) {
+  const auto samples = sphere().sample(2000, Density::Uniform, 9);
+  const Result r = reconstruct(samples);
+  ASSERT_GT(r.stats.poles_thinned, 0u);
+  const double spacing = std::sqrt(4 * M_PI / samples.size());  // mean, unit sphere
+  for (std::size_t p = 0; p < r.poles.size(); ++p)
+    for (Index k = r.pole_sample_offsets[p]; k < r.pole_sample_offsets[p + 1]; ++k) {
+      const double gap = (r.samples[r.pole_samples[k]] - r.poles[p].center).norm() -
+                         r.poles[p].radius;
+      ASSERT_GT(gap, -1e-9 * (1 + r.poles[p].radius)) << "pole " << p;
+      ASSERT_LT(gap, Options{}.pole_thinning * spacing) << "pole " << p;
     }
 }
 

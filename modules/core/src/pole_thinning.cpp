@@ -109,6 +109,9 @@ struct ThinningTest {
   // Can kept ball a stand in for ball b?
   bool covers(std::int32_t a, std::int32_t b) const {
     const Point& ca = poles.centers[a];
+    // A ball touching a box corner is the labeling's evidence for "outer"
+    // (Fig. 8): only another such ball may stand in for it.
+    if (poles.touches_box[b] && !poles.touches_box[a]) return false;
     const double ra = poles.radii[a], rb = poles.radii[b];
     if ((ca - poles.centers[b]).norm() + rb > ra + kContainmentSlack * rb) return false;
     for (std::int32_t s : poles.ball_samples[b]) {
@@ -130,13 +133,27 @@ std::vector<std::int32_t> find_containers(const PoleSet& poles, const std::vecto
                    [&](std::int32_t a, std::int32_t b) { return poles.radii[a] > poles.radii[b]; });
   const ThinningTest test{poles, samples, factor};
   KeptBallGrid grid(n);
-  std::vector<std::int32_t> container(n, -1);
+  std::vector<std::int32_t> container(n, -1);  // -1: not processed yet
+  // The poles of the samples on p's surface, or the balls standing in for
+  // them: where a huge outer ball of a convex region finds its container,
+  // which the grid's capped cubes miss.
+  auto from_neighbours = [&](std::int32_t p) {
+    for (std::int32_t s : poles.ball_samples[p]) {
+      if (s == kNoPole) continue;
+      for (std::int32_t q : poles.sample_poles[s]) {
+        if (q == kNoPole || q == p || container[q] < 0) continue;
+        const std::int32_t a = container[q];
+        if (poles.radii[a] >= poles.radii[p] && test.covers(a, p)) return a;
+      }
+    }
+    return std::int32_t{-1};
+  };
   for (std::int32_t p : order) {
     const double r = poles.radii[p];
-    const bool can_go = !poles.touches_box[p] && r > 0 && std::isfinite(r);
-    const std::int32_t q =
-        can_go ? grid.find(poles.centers[p], r, [&](std::int32_t a) { return test.covers(a, p); })
-               : -1;
+    const bool can_go = r > 0 && std::isfinite(r);
+    std::int32_t q = can_go ? from_neighbours(p) : -1;
+    if (can_go && q < 0)
+      q = grid.find(poles.centers[p], r, [&](std::int32_t a) { return test.covers(a, p); });
     container[p] = q >= 0 ? q : p;
     if (q < 0 && r > 0 && std::isfinite(r)) grid.insert(p, poles.centers[p], r);
   }

@@ -22,14 +22,17 @@ struct Options {
   // Before the power diagram, a polar ball B is dropped (and its samples
   // handed over) when a larger kept ball A stands in for it: B lies inside
   // A grown by 0.2 r_B, and every sample on B's surface is within
-  // pole_thinning times its nearest-neighbour spacing of A's surface. This
-  // is §7.3's redundancy test applied to all poles before labeling, largest
+  // pole_thinning times its nearest-neighbour spacing of A's surface (a
+  // ball touching a box corner only goes for another such ball). This is
+  // §7.3's redundancy test applied to all poles before labeling, largest
   // first; a ball so deep inside another would get its label anyway. It
   // keeps the power diagram near-linear on tubes, where thousands of nearly
   // equal balls along a core curve otherwise cut it into crossing thin
-  // wedges, and the crust stays within that distance of every sample.
+  // wedges, and the crust stays within that distance of every sample
+  // (measured, 20k shapes: Hausdorff to the true surface unchanged; 0.5
+  // doubles the error, 0.25 moves an offset sphere's vertices by 0.6%).
   // 0 = keep every pole (the paper's algorithm as written). Range [0, 1].
-  double pole_thinning = 0.5;
+  double pole_thinning = 0.1;
 
   // §6.1 noise: the user's estimate lambda of r' (the sampling ratio). When
   // > 0, every sample's Voronoi cell gets the 'skinnyness' test: the lower
