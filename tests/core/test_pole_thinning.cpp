@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "powercrust/error.h"
 #include "powercrust/reconstruct.h"
@@ -71,6 +72,43 @@ TEST(PoleThinning, EverySampleKeepsAnInnerAndAnOuterPole) {
     ASSERT_EQ(inner[s], 1) << "sample " << s;
     ASSERT_EQ(outer[s], 1) << "sample " << s;
   }
+}
+
+// A cube of side 2 with a cylinder (radius 0.5, height 1) standing on it:
+// convex and concave sharp edges, uniform samples by area.
+std::vector<Point> cylinder_on_cube(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double cube_area = 24 - M_PI * 0.25, side_area = M_PI, disc_area = M_PI * 0.25;
+  const double total = cube_area + side_area + disc_area;
+  std::vector<Point> pts;
+  while (pts.size() < n) {
+    const double pick = (u(rng) + 1) / 2 * total, a = M_PI * u(rng);
+    if (pick < cube_area) {
+      const int face = static_cast<int>((u(rng) + 1) * 3) % 6;
+      Point p(u(rng), u(rng), u(rng));
+      p[face / 2] = face % 2 ? 1.0 : -1.0;
+      if (face == 5 && std::hypot(p.x(), p.y()) < 0.5) continue;  // under the cylinder
+      pts.push_back(p);
+    } else if (pick < cube_area + side_area) {
+      pts.emplace_back(0.5 * std::cos(a), 0.5 * std::sin(a), 1.5 + 0.5 * u(rng));
+    } else {
+      const double r = 0.5 * std::sqrt((u(rng) + 1) / 2);
+      pts.emplace_back(r * std::cos(a), r * std::sin(a), 2.0);
+    }
+  }
+  return pts;
+}
+
+// Hull poles (touching a box corner) are huge; letting one stand in for
+// another with a slack of 0.2 of its radius gave this sample a handle.
+TEST(PoleThinning, SharpEdgedSolidKeepsGenusZero) {
+  const Result r = reconstruct(cylinder_on_cube(100000, 4));
+  const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
+  EXPECT_TRUE(t.closed_oriented_manifold());
+  EXPECT_EQ(t.genus(), 0);
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_LE(r.crust.faces.size(), 10 * r.samples.size());
 }
 
 TEST(PoleThinning, FactorOutOfRangeIsAnError) {

@@ -21,6 +21,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <unordered_map>
 #include <vector>
@@ -31,6 +32,11 @@ namespace powercrust::internal {
 namespace {
 
 constexpr double kContainmentSlack = 0.2;
+// ... but for a ball touching a box corner never more than this many
+// sample spacings: such a huge ball far outside a convex region may
+// otherwise poke out of its container by more than the features around it
+// (a cylinder standing on a cube got a handle).
+constexpr double kHullSlackSpacings = 2.0;
 
 // Kept balls bucketed by radius octave (level = binary exponent of the
 // radius) and, within a level, by centre in cubes of side
@@ -113,7 +119,13 @@ struct ThinningTest {
     // (Fig. 8): only another such ball may stand in for it.
     if (poles.touches_box[b] && !poles.touches_box[a]) return false;
     const double ra = poles.radii[a], rb = poles.radii[b];
-    if ((ca - poles.centers[b]).norm() + rb > ra + kContainmentSlack * rb) return false;
+    double spacing = std::numeric_limits<double>::infinity();
+    for (std::int32_t s : poles.ball_samples[b])
+      if (s != kNoPole) spacing = std::min(spacing, poles.sample_spacing[s]);
+    const double slack = poles.touches_box[b]
+                             ? std::min(kContainmentSlack * rb, kHullSlackSpacings * spacing)
+                             : kContainmentSlack * rb;
+    if ((ca - poles.centers[b]).norm() + rb > ra + slack) return false;
     for (std::int32_t s : poles.ball_samples[b]) {
       if (s == kNoPole) continue;
       const double gap = (samples[s] - ca).norm() - ra;
