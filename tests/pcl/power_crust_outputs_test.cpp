@@ -177,6 +177,9 @@ TEST(pcl_power_crust_parameters, SettersAndGettersRoundTrip) {
   EXPECT_EQ(pc.getBoxScale(), 7);
   pc.setWeldTolerance(1e-6);
   EXPECT_EQ(pc.getWeldTolerance(), 1e-6);
+  pc.setPoleThinning(0);
+  EXPECT_EQ(pc.getOptions().pole_thinning, 0.0);
+  EXPECT_EQ(pc.getPoleThinning(), 0.0);
   pc.setNumberOfThreads(3);
   EXPECT_EQ(pc.getNumberOfThreads(), 3u);
   EXPECT_EQ(pc.getOptions().threads, 3u);

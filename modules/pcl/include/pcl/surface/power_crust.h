@@ -56,6 +56,9 @@ class PowerCrust : public pcl::SurfaceReconstruction<PointInT> {
     options_.weld_tolerance = fraction_of_diagonal;
   }
   double getWeldTolerance() const { return options_.weld_tolerance; }
+  // Options::pole_thinning: 0 keeps every pole (the paper as written).
+  void setPoleThinning(double fraction_of_spacing) { options_.pole_thinning = fraction_of_spacing; }
+  double getPoleThinning() const { return options_.pole_thinning; }
   void setNumberOfThreads(unsigned threads) { options_.threads = threads; }
   unsigned getNumberOfThreads() const { return options_.threads; }
 
