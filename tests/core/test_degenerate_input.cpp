@@ -131,6 +131,36 @@ TEST(DegenerateInput, FarFromTheOriginAndTinyOrHugeScale) {
     }
 }
 
+// Outward faces enclose a positive volume; an inside-out crust, a negative one.
+double enclosed_volume(const Crust& crust) {
+  double v = 0;
+  for (std::size_t f = 0; f < crust.faces.size(); ++f) {
+    const Index* c = crust.faces.begin(f);
+    for (std::uint32_t k = 1; k + 1 < crust.faces.degree(f); ++k)
+      v += crust.vertices[c[0]].dot(crust.vertices[c[k]].cross(crust.vertices[c[k + 1]])) / 6;
+  }
+  return v;
+}
+
+// A pancake (1 : 1 : 1e-4) and a needle (1e-4 : 1e-4 : 1): far thinner than
+// the sample spacing, so no reconstruction can be right; it must still be an
+// error or a closed solid facing outward.
+TEST(DegenerateInput, AnisotropicBoxes) {
+  const auto base = ellipsoid().sample(3000, Density::Uniform, 8);
+  for (const Point& scale : {Point(1, 1, 1e-4), Point(1e-4, 1e-4, 1)}) {
+    std::vector<Point> pts;
+    for (const Point& p : base) pts.push_back(p.cwiseProduct(scale));
+    try {
+      const Result r = reconstruct(pts);
+      const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
+      EXPECT_TRUE(t.closed_oriented_manifold()) << "scale " << scale.transpose();
+      EXPECT_GT(enclosed_volume(r.crust), 0) << "scale " << scale.transpose();
+    } catch (const Error& e) {
+      EXPECT_FALSE(std::string(e.what()).empty());
+    }
+  }
+}
+
 TEST(DegenerateInput, BadOptions) {
   const auto pts = sphere().sample(100, Density::Uniform, 1);
   Options o;
