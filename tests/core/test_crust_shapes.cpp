@@ -22,16 +22,6 @@ std::string case_name(const testing::TestParamInfo<Case>& info) {
          (info.param.density == Density::Uniform ? "_uniform" : "_nonuniform");
 }
 
-double signed_volume(const Crust& crust) {
-  double v = 0;
-  for (std::size_t f = 0; f < crust.faces.size(); ++f) {
-    const Index* c = crust.faces.begin(f);
-    for (std::uint32_t k = 1; k + 1 < crust.faces.degree(f); ++k)
-      v += crust.vertices[c[0]].dot(crust.vertices[c[k]].cross(crust.vertices[c[k + 1]])) / 6;
-  }
-  return v;
-}
-
 // Every corner of a crust face is a power vertex on the radical plane of
 // the face's inner and outer polar balls.
 double worst_power_gap(const Result& r) {
@@ -64,7 +54,7 @@ TEST_P(CrustOnShape, IsClosedOrientedManifoldNearTheSurface) {
   EXPECT_EQ(t.components, 1u);
   EXPECT_EQ(t.genus(), shape.genus);
   EXPECT_EQ(r.stats.non_manifold_vertices_split, 0u) << "smooth, well sampled: no pinches";
-  EXPECT_GT(signed_volume(r.crust), 0) << "faces must point outward";
+  EXPECT_GT(enclosed_volume(r.crust), 0) << "faces must point outward";
   // Welding moves corners by about weld_tolerance; a misplaced power
   // vertex is off by orders of magnitude more.
   EXPECT_LT(worst_power_gap(r), 1e-4 * diag * diag);

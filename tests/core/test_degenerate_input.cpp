@@ -10,6 +10,7 @@
 #include "powercrust/reconstruct.h"
 #include "powercrust/surface_check.h"
 #include "shapes.h"
+#include "surface_distance.h"
 
 namespace powercrust::test {
 namespace {
@@ -129,17 +130,6 @@ TEST(DegenerateInput, FarFromTheOriginAndTinyOrHugeScale) {
           << " nm-edges " << t.non_manifold_edges << " nm-vertices " << t.non_manifold_vertices
           << " misoriented " << t.misoriented_edges << " degenerate " << t.degenerate_faces;
     }
-}
-
-// Outward faces enclose a positive volume; an inside-out crust, a negative one.
-double enclosed_volume(const Crust& crust) {
-  double v = 0;
-  for (std::size_t f = 0; f < crust.faces.size(); ++f) {
-    const Index* c = crust.faces.begin(f);
-    for (std::uint32_t k = 1; k + 1 < crust.faces.degree(f); ++k)
-      v += crust.vertices[c[0]].dot(crust.vertices[c[k]].cross(crust.vertices[c[k + 1]])) / 6;
-  }
-  return v;
 }
 
 // A pancake (1 : 1 : 1e-4) and a needle (1e-4 : 1e-4 : 1): far thinner than

@@ -94,4 +94,14 @@ double hausdorff(const Crust& crust, const TriangleMesh& reference, std::size_t 
   return std::max(forward, backward);
 }
 
+double enclosed_volume(const Crust& crust) {
+  double v = 0;
+  for (std::size_t f = 0; f < crust.faces.size(); ++f) {
+    const Index* c = crust.faces.begin(f);
+    for (std::uint32_t k = 1; k + 1 < crust.faces.degree(f); ++k)
+      v += crust.vertices[c[0]].dot(crust.vertices[c[k]].cross(crust.vertices[c[k + 1]])) / 6;
+  }
+  return v;
+}
+
 }  // namespace powercrust::test

@@ -31,6 +31,10 @@ struct DistanceStats {
 };
 DistanceStats distances(const std::vector<Point>& from, const MeshDistance& to);
 
+// The volume the crust's faces enclose: positive when they face outward,
+// negative for an inside-out crust.
+double enclosed_volume(const Crust& crust);
+
 // Two-sided Hausdorff distance between a crust and a reference mesh,
 // from n samples on each.
 double hausdorff(const Crust& crust, const TriangleMesh& reference, std::size_t n);

@@ -112,20 +112,24 @@ struct ThinningTest {
   const std::vector<Point>& samples;
   double factor;
 
-  // Can kept ball a stand in for ball b?
-  bool covers(std::int32_t a, std::int32_t b) const {
-    const Point& ca = poles.centers[a];
-    // A ball touching a box corner is the labeling's evidence for "outer"
-    // (Fig. 8): only another such ball may stand in for it.
-    if (poles.touches_box[b] && !poles.touches_box[a]) return false;
-    const double ra = poles.radii[a], rb = poles.radii[b];
+  // How far ball b may reach outside a ball that stands in for it.
+  double slack(std::int32_t b) const {
+    const double rb = poles.radii[b];
+    if (!poles.touches_box[b]) return kContainmentSlack * rb;
     double spacing = std::numeric_limits<double>::infinity();
     for (std::int32_t s : poles.ball_samples[b])
       if (s != kNoPole) spacing = std::min(spacing, poles.sample_spacing[s]);
-    const double slack = poles.touches_box[b]
-                             ? std::min(kContainmentSlack * rb, kHullSlackSpacings * spacing)
-                             : kContainmentSlack * rb;
-    if ((ca - poles.centers[b]).norm() + rb > ra + slack) return false;
+    return std::min(kContainmentSlack * rb, kHullSlackSpacings * spacing);
+  }
+
+  // Can kept ball a stand in for ball b, given b's slack?
+  bool covers(std::int32_t a, std::int32_t b, double slack_b) const {
+    // A ball touching a box corner is the labeling's evidence for "outer"
+    // (Fig. 8): only another such ball may stand in for it.
+    if (poles.touches_box[b] && !poles.touches_box[a]) return false;
+    const Point& ca = poles.centers[a];
+    const double ra = poles.radii[a];
+    if ((ca - poles.centers[b]).norm() + poles.radii[b] > ra + slack_b) return false;
     for (std::int32_t s : poles.ball_samples[b]) {
       if (s == kNoPole) continue;
       const double gap = (samples[s] - ca).norm() - ra;
@@ -149,25 +153,29 @@ std::vector<std::int32_t> find_containers(const PoleSet& poles, const std::vecto
   // The poles of the samples on p's surface, or the balls standing in for
   // them: where a huge outer ball of a convex region finds its container,
   // which the grid's capped cubes miss.
-  auto from_neighbours = [&](std::int32_t p) {
+  auto from_neighbours = [&](std::int32_t p, double slack) {
     for (std::int32_t s : poles.ball_samples[p]) {
       if (s == kNoPole) continue;
       for (std::int32_t q : poles.sample_poles[s]) {
         if (q == kNoPole || q == p || container[q] < 0) continue;
         const std::int32_t a = container[q];
-        if (poles.radii[a] >= poles.radii[p] && test.covers(a, p)) return a;
+        if (poles.radii[a] >= poles.radii[p] && test.covers(a, p, slack)) return a;
       }
     }
     return std::int32_t{-1};
   };
   for (std::int32_t p : order) {
     const double r = poles.radii[p];
-    const bool can_go = r > 0 && std::isfinite(r);
-    std::int32_t q = can_go ? from_neighbours(p) : -1;
-    if (can_go && q < 0)
-      q = grid.find(poles.centers[p], r, [&](std::int32_t a) { return test.covers(a, p); });
+    if (!(r > 0) || !std::isfinite(r)) {
+      container[p] = p;  // kept, and never a container
+      continue;
+    }
+    const double slack = test.slack(p);
+    std::int32_t q = from_neighbours(p, slack);
+    if (q < 0)
+      q = grid.find(poles.centers[p], r, [&](std::int32_t a) { return test.covers(a, p, slack); });
     container[p] = q >= 0 ? q : p;
-    if (q < 0 && r > 0 && std::isfinite(r)) grid.insert(p, poles.centers[p], r);
+    if (q < 0) grid.insert(p, poles.centers[p], r);
   }
   return container;
 }
