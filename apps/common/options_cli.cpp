@@ -4,10 +4,11 @@
 namespace powercrust::app {
 namespace {
 
-// Defaults for the options whose value may be left out (--noise, --holes),
+// Defaults for the options whose value may be left out (--noise, --holes, --handles),
 // chosen on the test shapes and the bunny scans.
 constexpr const char* kDefaultLambda = "0.2";
 constexpr const char* kDefaultHoleFactor = "4";
+constexpr const char* kDefaultHandleFactor = "2";
 
 void add_basic_options(CLI::App& cli, Options& o) {
   cli.add_option("--deep-angle-cos", o.deep_intersection_cos,
@@ -46,6 +47,13 @@ void add_practical_options(CLI::App& cli, Options& o) {
       ->expected(0, 1)
       ->default_str(kDefaultHoleFactor)
       ->check(CLI::PositiveNumber);
+  cli.add_option("--handles", o.handle_factor,
+                 std::string("Remove handles one ball thick whose ball is at most FACTOR x the "
+                             "sample spacing (alone: ") +
+                     kDefaultHandleFactor + "; 0 = off)")
+      ->expected(0, 1)
+      ->default_str(kDefaultHandleFactor)
+      ->check(CLI::NonNegativeNumber);
   cli.add_option("--offset", o.offset,
                  "Offset surface (§7.2) at this signed distance, negative = inward");
   cli.add_option("--simplify", o.simplify_epsilon,

@@ -2,8 +2,35 @@
 #include "run_summary.h"
 
 namespace powercrust::app {
+namespace {
 
-void print_summary(const Result& r, const SurfaceTopology& t, std::FILE* out) {
+std::string line(const char* format, std::size_t a, std::size_t b = 0) {
+  char text[160];
+  std::snprintf(text, sizeof text, format, a, b);
+  return text;
+}
+
+}  // namespace
+
+std::vector<std::string> practical_part_report(const Statistics& s, const Options& o) {
+  std::vector<std::string> lines;
+  if (o.noise_lambda > 0)
+    lines.push_back(line("noise test        %zu poles discarded, %zu samples without poles",
+                         s.poles_discarded_noise, s.samples_without_poles));
+  if (o.handle_factor > 0)
+    lines.push_back(line("small handles     %zu tunnels filled, %zu bridges cut", s.tunnels_filled,
+                         s.bridges_cut));
+  if (o.hole_factor > 0)
+    lines.push_back(line("holes             %zu crust faces omitted", s.faces_omitted_holes));
+  if (o.offset != 0)
+    lines.push_back(line("offset            %zu balls dropped (radius <= 0)", s.balls_dropped_offset));
+  if (o.simplify_epsilon > 0)
+    lines.push_back(line("simplification    %zu unstable, %zu redundant balls removed",
+                         s.poles_unstable, s.poles_redundant));
+  return lines;
+}
+
+void print_summary(const Result& r, const Options& o, const SurfaceTopology& t, std::FILE* out) {
   const Statistics& s = r.stats;
   std::fprintf(out, "samples           %zu (%zu duplicates merged)\n", s.samples,
                s.duplicates_merged);
@@ -14,7 +41,9 @@ void print_summary(const Result& r, const SurfaceTopology& t, std::FILE* out) {
                s.degenerate_faces_dropped);
   std::fprintf(out, "power shape       %zu vertices, %zu triangles, %zu lone edges\n",
                s.power_shape_vertices, s.power_shape_triangles, s.power_shape_edges);
-  std::fprintf(out, "non-manifold      %zu vertices split\n", s.non_manifold_vertices_split);
+  std::fprintf(out, "non-manifold      %zu vertices split, %zu touching vertices parted\n",
+               s.non_manifold_vertices_split, s.crust_vertices_separated);
+  for (const std::string& l : practical_part_report(s, o)) std::fprintf(out, "%s\n", l.c_str());
   std::fprintf(out, "closed 2-manifold %s, oriented %s, genus %ld, %zu component(s)\n",
                t.closed() && t.manifold() ? "yes" : "NO", t.oriented() ? "yes" : "NO",
                t.genus(), t.components);

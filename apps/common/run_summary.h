@@ -1,13 +1,22 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 #include <cstdio>
+#include <string>
+#include <vector>
+
+#include "powercrust/options.h"
 
 #include "powercrust/result.h"
 #include "powercrust/surface_check.h"
 
 namespace powercrust::app {
 
+// What each enabled practical part (§6-7, small handles) removed, one line
+// each, e.g. "noise test        812 poles discarded, 0 samples without poles".
+std::vector<std::string> practical_part_report(const Statistics& stats, const Options& options);
+
 // The counts of a run and whether its crust bounds a solid, for people.
-void print_summary(const Result& result, const SurfaceTopology& topology, std::FILE* out);
+void print_summary(const Result& result, const Options& options, const SurfaceTopology& topology,
+                   std::FILE* out);
 
 }  // namespace powercrust::app

@@ -58,7 +58,7 @@ int run(const Arguments& a) {
   if (!a.medial_axis.empty()) pm::write_mesh(pm::medial_axis_mesh(result), a.medial_axis);
 
   const auto topology = powercrust::check_surface(result.crust.faces, result.crust.vertices.size());
-  if (!a.quiet) powercrust::app::print_summary(result, topology, stderr);
+  if (!a.quiet) powercrust::app::print_summary(result, a.options, topology, stderr);
   return topology.closed_oriented_manifold() ? 0 : 2;
 }
 

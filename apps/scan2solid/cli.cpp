@@ -41,6 +41,8 @@ void add_arguments(CLI::App& cli, Arguments& a) {
   cli.add_option("--mat", a.medial_axis,
                  "The medial axis (power shape) (default with no -o: out/NAME_mat.ply)");
   cli.add_option("--json", a.json, "Also write the summary as JSON here");
+  cli.add_option("--samples", a.samples,
+                 "Also write the merged samples the power crust used (.xyz or .ply)");
   cli.add_flag("-q,--quiet", a.quiet, "Print nothing but errors");
   add_pipeline_options(cli, a);
   powercrust::app::add_input_options(cli, a.input);
@@ -49,6 +51,11 @@ void add_arguments(CLI::App& cli, Arguments& a) {
   // Measured on the bunny: genus 10 and a second, 7-face component
   // without it; genus 8 and one component with lambda 0.2.
   a.crust.noise_lambda = 0.2;
+  // Where scans disagree, single balls of less than the sample spacing
+  // leave tunnels and bridges: the bunny had 8 handles, each one ball of
+  // radius 0.78-0.94 x the spacing; --handles=2 removes them (genus 0, and
+  // the 25 crossing triangle pairs they made go with them).
+  a.crust.handle_factor = 2.0;
   powercrust::app::add_algorithm_options(cli, a.crust);
 }
 

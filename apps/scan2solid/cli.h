@@ -15,7 +15,7 @@ namespace scan2solid::app {
 
 struct Arguments {
   std::vector<std::string> inputs;  // one .conf, or point files; none = the bunny
-  std::string output, medial_axis, json;
+  std::string output, medial_axis, json, samples;
   std::string global = "rounds";
   bool quiet = false;
   bool no_refine = false;

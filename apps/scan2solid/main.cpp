@@ -19,6 +19,7 @@
 #include "powercrust/mesh/atomic_file.h"
 #include "powercrust/mesh/point_io.h"
 #include "powercrust/reconstruct.h"
+#include "run_summary.h"
 #include "powercrust/surface_check.h"
 #include "scan_progress.h"
 #include "summary.h"
@@ -44,8 +45,10 @@ void apply_arguments(Arguments& a) {
                                   : scan2solid::GlobalMethod::Rounds;
 }
 
-scan2solid::CrustSummary crust_summary(const powercrust::Result& result) {
+scan2solid::CrustSummary crust_summary(const powercrust::Result& result,
+                                       const powercrust::Options& options) {
   scan2solid::CrustSummary c;
+  c.removed = powercrust::app::practical_part_report(result.stats, options);
   c.samples = result.samples.size();
   c.vertices = result.crust.vertices.size();
   c.faces = result.crust.faces.size();
@@ -71,7 +74,7 @@ int run(Arguments& a) {
   const powercrust::Result result =
       powercrust::reconstruct(scans.points, a.crust, crust_progress.callback());
   summary.has_crust = true;
-  summary.crust = crust_summary(result);
+  summary.crust = crust_summary(result, a.crust);
 
   scan2solid::app::write_outputs(plan, result, summary, start);
   if (!a.quiet) scan2solid::print_summary(summary, stderr);

@@ -7,6 +7,7 @@
 #include "powercrust/error.h"
 #include "powercrust/mesh/atomic_file.h"
 #include "powercrust/mesh/mesh_io.h"
+#include "powercrust/mesh/point_io.h"
 #include "powercrust/mesh/poly_mesh.h"
 
 namespace scan2solid::app {
@@ -49,6 +50,10 @@ void write_outputs(const Plan& plan, const powercrust::Result& result, RunSummar
   if (!plan.medial_axis.empty())
     write_all({plan.medial_axis}, done,
               [&](const std::string& path) { pm::write_mesh(medial_axis, path); });
+  if (!plan.samples.empty())
+    write_all({plan.samples}, done, [&](const std::string& path) {
+      powercrust::mesh::write_point_file(result.samples, path);
+    });
   summary.outputs = done;
   if (!plan.json.empty()) summary.outputs.push_back(plan.json);
   const auto now = std::chrono::steady_clock::now();

@@ -76,6 +76,7 @@ Plan make_plan(const Arguments& a) {
   plan.input_name = plan.input.conf.empty() ? plan.input.point_files[0] : plan.input.conf;
   plan.medial_axis = a.medial_axis;
   plan.json = a.json;
+  plan.samples = a.samples;
   if (!a.output.empty()) {
     plan.solids = {a.output};
   } else {
@@ -87,6 +88,7 @@ Plan make_plan(const Arguments& a) {
   for (const std::string& path : meshes)
     require_mesh_extension(path), require_folder(path, plan.folder);
   if (!plan.json.empty()) require_folder(plan.json, plan.folder);
+  if (!plan.samples.empty()) require_folder(plan.samples, plan.folder);
   return plan;
 }
 

@@ -16,6 +16,7 @@ struct Plan {
   std::vector<std::string> solids;  // the crust goes into each of these
   std::string medial_axis;          // empty: not written
   std::string json;                 // empty: not written
+  std::string samples;              // empty: not written
   std::string folder;               // to create before writing (default outputs)
 };
 

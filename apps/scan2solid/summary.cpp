@@ -45,6 +45,7 @@ void print_points(const PipelineReport& r, std::FILE* out) {
 
 void print_crust(const CrustSummary& c, std::FILE* out) {
   const auto& t = c.topology;
+  for (const std::string& line : c.removed) std::fprintf(out, "%s\n", line.c_str());
   std::fprintf(out, "crust             %zu vertices, %zu faces\n", c.vertices, c.faces);
   std::fprintf(out, "closed 2-manifold %s (oriented %s), genus %ld, %zu component(s)\n",
                t.closed() && t.manifold() ? "yes" : "NO", t.oriented() ? "yes" : "NO", t.genus(),

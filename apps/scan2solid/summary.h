@@ -16,6 +16,7 @@ struct CrustSummary {
   std::size_t samples = 0;  // distinct points the power crust used
   std::size_t vertices = 0, faces = 0;
   powercrust::SurfaceTopology topology;
+  std::vector<std::string> removed;  // what the practical parts removed, a line each
   std::array<double, powercrust::kPhaseCount> phase_seconds{};
 };
 

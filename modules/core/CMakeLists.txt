@@ -6,6 +6,7 @@ powercrust_module_library(core
   src/pole_thinning.cpp
   src/power_diagram.cpp
   src/labeling.cpp
+  src/small_handle_removal.cpp
   src/crust_extraction.cpp
   src/crust_cleanup.cpp
   src/intentional_holes.cpp

@@ -4,5 +4,6 @@ powercrust_add_test(core_tests
   test_poles.cpp
   test_degenerate_input.cpp
   test_practical_parts.cpp
-  test_pole_thinning.cpp)
+  test_pole_thinning.cpp
+  test_small_handle_removal.cpp)
 target_link_libraries(core_tests PRIVATE powercrust_test_support PowerCrust::core)

@@ -184,6 +184,27 @@ TEST(pcl_power_crust_parameters, SettersAndGettersRoundTrip) {
   EXPECT_EQ(pc.getNumberOfThreads(), 3u);
   EXPECT_EQ(pc.getOptions().threads, 3u);
 
+  pc.setNoiseLambda(0.2);
+  pc.setSharpCorners(true);
+  pc.setHoleFactor(4);
+  pc.setHoleIntersectionCosine(-0.7);
+  pc.setOffset(-0.05);
+  pc.setSimplification(0.1, 0.02);
+  pc.setHandleFactor(2);
+  const Options& set = pc.getOptions();
+  EXPECT_EQ(set.noise_lambda, 0.2);
+  EXPECT_TRUE(set.sharp_corners && pc.getSharpCorners());
+  EXPECT_EQ(set.hole_factor, 4.0);
+  EXPECT_EQ(set.hole_intersection_cos, -0.7);
+  EXPECT_EQ(set.offset, -0.05);
+  EXPECT_EQ(set.simplify_epsilon, 0.1);
+  EXPECT_EQ(set.simplify_delta, 0.02);
+  EXPECT_EQ(set.handle_factor, 2.0);
+  EXPECT_EQ(pc.getNoiseLambda() + pc.getHoleFactor() + pc.getHoleIntersectionCosine() +
+                pc.getOffset() + pc.getSimplificationEpsilon() + pc.getSimplificationDelta() +
+                pc.getHandleFactor(),
+            0.2 + 4 - 0.7 - 0.05 + 0.1 + 0.02 + 2);
+
   Options o;
   o.noise_lambda = 0.1;
   o.box_scale = 4;
@@ -209,6 +230,16 @@ TEST(pcl_power_crust_parameters, OptionsReachTheAlgorithm) {
   pc.reconstruct(mesh);
   EXPECT_FALSE(mesh.polygons.empty());
   EXPECT_TRUE(pc.getLastError().empty());
+
+  // An inward offset reaches the core: the crust shrinks to radius ~0.9.
+  pc.setOffset(-0.1);
+  pcl::PolygonMesh inner;
+  pc.reconstruct(inner);
+  ASSERT_FALSE(inner.polygons.empty()) << pc.getLastError();
+  const Result& r = *pc.getResult();
+  double mean = 0;
+  for (const Point& v : r.crust.vertices) mean += v.norm() / double(r.crust.vertices.size());
+  EXPECT_NEAR(mean, 0.9, 0.02);
 }
 
 }  // namespace

@@ -18,4 +18,7 @@ if(TARGET scan2solid)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scan2solid_cli.sh $<TARGET_FILE:scan2solid>
                    ${PROJECT_SOURCE_DIR}/datasets/stanford_bunny/data)
   set_tests_properties(scan2solid_cli PROPERTIES TIMEOUT 300)
+  add_test(NAME scan2solid_bunny
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bunny_solid.sh $<TARGET_FILE:scan2solid>)
+  set_tests_properties(scan2solid_bunny PROPERTIES TIMEOUT 600)
 endif()

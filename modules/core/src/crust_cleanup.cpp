@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <algorithm>
+#include <numeric>
 
 #include "internal/crust_cleanup.h"
 #include "internal/union_find.h"
@@ -177,6 +178,51 @@ void split_non_manifold_vertices(Crust& crust, CleanupCounts& counts) {
       }
     }
     crust.faces.indices[c] = static_cast<Index>(copy_of_fan[fan]);
+  }
+}
+
+namespace {
+
+// Vertices with another vertex at most gap away (a sweep along x).
+std::vector<std::uint8_t> vertices_near_others(const std::vector<Point>& vertices, double gap) {
+  std::vector<Index> order(vertices.size());
+  std::iota(order.begin(), order.end(), Index{0});
+  std::sort(order.begin(), order.end(),
+            [&](Index a, Index b) { return vertices[a].x() < vertices[b].x(); });
+  std::vector<std::uint8_t> near(vertices.size(), 0);
+  for (std::size_t i = 0; i < order.size(); ++i)
+    for (std::size_t j = i + 1; j < order.size(); ++j) {
+      const Point& a = vertices[order[i]];
+      const Point& b = vertices[order[j]];
+      if (b.x() - a.x() > gap) break;
+      if ((a - b).squaredNorm() <= gap * gap) near[order[i]] = near[order[j]] = 1;
+    }
+  return near;
+}
+
+}  // namespace
+
+void separate_touching_vertices(Crust& crust, double gap, CleanupCounts& counts) {
+  if (!(gap > 0)) return;
+  const std::vector<std::uint8_t> near = vertices_near_others(crust.vertices, gap);
+  std::vector<Point> neighbour_sum(crust.vertices.size(), Point::Zero());
+  std::vector<std::uint32_t> neighbours(crust.vertices.size(), 0);
+  for (std::size_t f = 0; f < crust.faces.size(); ++f) {
+    const Index* c = crust.faces.begin(f);
+    const std::uint32_t n = crust.faces.degree(f);
+    for (std::uint32_t k = 0; k < n; ++k) {
+      if (!near[c[k]]) continue;
+      neighbour_sum[c[k]] += crust.vertices[c[(k + 1) % n]] + crust.vertices[c[(k + n - 1) % n]];
+      neighbours[c[k]] += 2;
+    }
+  }
+  for (Index v = 0; v < crust.vertices.size(); ++v) {
+    if (!near[v] || neighbours[v] == 0) continue;
+    const Point towards = neighbour_sum[v] / neighbours[v] - crust.vertices[v];
+    const double length = towards.norm();
+    if (!(length > 0)) continue;
+    crust.vertices[v] += towards * (std::min(gap, 0.1 * length) / length);
+    ++counts.vertices_separated;
   }
 }
 

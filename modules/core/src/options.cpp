@@ -31,6 +31,8 @@ void validate(const Options& o) {
     throw Error("simplification delta needs an epsilon > 0");
   if (!(o.pole_thinning >= 0.0 && o.pole_thinning <= 1.0))
     throw Error("pole_thinning must be in [0, 1], got " + std::to_string(o.pole_thinning));
+  if (!(o.handle_factor >= 0.0) || !std::isfinite(o.handle_factor))
+    throw Error("handle factor must be a finite number >= 0, got " + std::to_string(o.handle_factor));
   if (!(o.weld_tolerance >= 0.0 && o.weld_tolerance <= 1e-3))
     throw Error("weld_tolerance must be in [0, 1e-3], got " + std::to_string(o.weld_tolerance));
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The pipeline of §5, one step per file:
-//   input_preparation -> delaunay_poles -> power_diagram -> labeling
+//   input_preparation -> delaunay_poles (+ pole_thinning) -> power_diagram
+//   -> labeling (+ small_handle_removal)
 //   -> [offset_surface, medial_axis_simplification: a new power diagram]
 //   -> crust_extraction (+ intentional_holes, crust_cleanup) -> power_shape
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include "internal/power_diagram.h"
 #include "internal/power_shape.h"
 #include "internal/prepared_samples.h"
+#include "internal/small_handle_removal.h"
 #include "powercrust/error.h"
 #include "powercrust/reconstruct.h"
 
@@ -118,10 +120,17 @@ internal::FaceFilter hole_filter(const internal::PoleSet& poles, const FinalBall
   };
 }
 
+// Sheets of the crust that touch at a vertex are parted by this fraction of
+// the weld tolerance (1e-7 of the diagonal by default): far below the data's
+// precision, far above double rounding.
+constexpr double kTouchingGap = 0.01;
+
 void clean_crust(double tolerance, Result& r) {
   internal::CleanupCounts counts;
   internal::weld_short_edges(r.crust, tolerance, counts);
   internal::split_non_manifold_vertices(r.crust, counts);
+  internal::separate_touching_vertices(r.crust, kTouchingGap * tolerance, counts);
+  r.stats.crust_vertices_separated = counts.vertices_separated;
   r.stats.crust_vertices_welded = counts.vertices_welded;
   r.stats.degenerate_faces_dropped += counts.faces_dropped;
   r.stats.non_manifold_vertices_split = counts.vertices_duplicated;
@@ -169,7 +178,10 @@ Result reconstruct(const std::vector<Point>& points, const Options& options,
   r.stats.delaunay_cells = poles.delaunay_cells;
   internal::PowerDiagram diagram =
       internal::compute_power_diagram(poles.centers, poles.radii, report);
-  const auto labels = internal::label_poles(prepared.samples, poles, diagram, options, report);
+  auto labels = internal::label_poles(prepared.samples, poles, diagram, options, report);
+  const auto handles = internal::remove_small_handles(poles, diagram, options.handle_factor, labels);
+  r.stats.tunnels_filled = handles.tunnels_filled;
+  r.stats.bridges_cut = handles.bridges_cut;
 
   FinalBalls balls = all_balls(poles, labels);
   if (refines(options)) {

@@ -72,6 +72,17 @@ struct Options {
   double simplify_epsilon = 0.0;
   double simplify_delta = 0.0;
 
+  // Small handles: when > 0, after labeling, a pole whose relabeling
+  // removes exactly one handle of the solid is relabeled: an outer ball
+  // plugging a tunnel one ball wide through the inner cells, or an inner ball
+  // bridging two parts of the solid that also meet elsewhere. Only balls of
+  // radius at most handle_factor times the local sample spacing (the largest
+  // nearest-neighbour distance of the samples on the ball) are relabeled, so
+  // handles of the shape itself, spanned by balls far larger than the
+  // spacing, stay. For scans whose overlaps disagree slightly; not in the
+  // paper. 0 = off.
+  double handle_factor = 0.0;
+
   // Crust vertices closer than this (relative to the samples' bounding-box
   // diagonal) along a crust edge become one vertex. Where many polar balls
   // meet near a sample, the power diagram has faces and edges far below any

@@ -61,6 +61,8 @@ struct Statistics {
   std::size_t poles_discarded_noise = 0;   // §6.1 skinnyness test
   std::size_t samples_without_poles = 0;   // §6.2 both poles discarded
   std::size_t poles_thinned = 0;           // inside a larger pole (Options::pole_thinning)
+  std::size_t tunnels_filled = 0;          // outer poles relabeled (Options::handle_factor)
+  std::size_t bridges_cut = 0;             // inner poles relabeled (Options::handle_factor)
   std::size_t faces_omitted_holes = 0;     // §7.1
   std::size_t balls_dropped_offset = 0;    // §7.2 radius <= 0
   std::size_t poles_unstable = 0;          // §7.3 epsilon
@@ -76,6 +78,9 @@ struct Statistics {
   // Vertices duplicated because the faces around them formed several fans
   // (inner cells touching only at a vertex): each copy is a separate vertex.
   std::size_t non_manifold_vertices_split = 0;
+  // Vertices moved apart (by 1e-2 of the weld tolerance) because another
+  // sheet of the crust had a vertex at the same point.
+  std::size_t crust_vertices_separated = 0;
   std::size_t power_shape_vertices = 0;
   std::size_t power_shape_triangles = 0;
   std::size_t power_shape_edges = 0;

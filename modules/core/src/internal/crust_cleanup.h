@@ -9,6 +9,7 @@ struct CleanupCounts {
   std::size_t faces_dropped = 0;       // fewer than 3 distinct corners after welding
   std::size_t faces_split = 0;         // a pinched polygon became several
   std::size_t vertices_duplicated = 0; // to resolve non-manifold vertices
+  std::size_t vertices_separated = 0;  // moved off a vertex of another sheet
 };
 
 // Degenerate power vertices: where five or more polar balls meet in one
@@ -22,5 +23,13 @@ void weld_short_edges(Crust& crust, double tolerance, CleanupCounts& counts);
 // form several fans; each fan after the first gets its own copy of the
 // vertex (OpenMesh's import policy), so the crust is a 2-manifold.
 void split_non_manifold_vertices(Crust& crust, CleanupCounts& counts);
+
+// Where two sheets of the crust touch at a point (the copies of a split
+// vertex, or power vertices of two cells that coincide but share no edge),
+// distinct vertices less than gap apart would make faces of the two sheets
+// touch. Each such vertex moves by gap towards the centre of its own
+// neighbours, into its own sheet, so the sheets part (at most by a tenth of
+// the vertex's distance to that centre).
+void separate_touching_vertices(Crust& crust, double gap, CleanupCounts& counts);
 
 }  // namespace powercrust::internal

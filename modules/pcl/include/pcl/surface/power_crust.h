@@ -59,6 +59,26 @@ class PowerCrust : public pcl::SurfaceReconstruction<PointInT> {
   // Options::pole_thinning: 0 keeps every pole (the paper as written).
   void setPoleThinning(double fraction_of_spacing) { options_.pole_thinning = fraction_of_spacing; }
   double getPoleThinning() const { return options_.pole_thinning; }
+  // The practical parts of §6-7 and small handles; each field is
+  // documented in powercrust/options.h. 0 (false) turns a part off.
+  void setNoiseLambda(double lambda) { options_.noise_lambda = lambda; }
+  double getNoiseLambda() const { return options_.noise_lambda; }
+  void setSharpCorners(bool sharp) { options_.sharp_corners = sharp; }
+  bool getSharpCorners() const { return options_.sharp_corners; }
+  void setHoleFactor(double factor) { options_.hole_factor = factor; }
+  double getHoleFactor() const { return options_.hole_factor; }
+  void setHoleIntersectionCosine(double c) { options_.hole_intersection_cos = c; }
+  double getHoleIntersectionCosine() const { return options_.hole_intersection_cos; }
+  void setOffset(double signed_distance) { options_.offset = signed_distance; }
+  double getOffset() const { return options_.offset; }
+  void setSimplification(double epsilon, double delta) {
+    options_.simplify_epsilon = epsilon;
+    options_.simplify_delta = delta;
+  }
+  double getSimplificationEpsilon() const { return options_.simplify_epsilon; }
+  double getSimplificationDelta() const { return options_.simplify_delta; }
+  void setHandleFactor(double factor) { options_.handle_factor = factor; }
+  double getHandleFactor() const { return options_.handle_factor; }
   void setNumberOfThreads(unsigned threads) { options_.threads = threads; }
   unsigned getNumberOfThreads() const { return options_.threads; }
 
