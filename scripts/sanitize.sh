@@ -16,7 +16,7 @@ cmake --build build-asan -j"${JOBS:-2}" --target core_tests powercrust_mesh_test
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # Under ASan each shape of Shapes/ takes 30-60 s: the uniform sphere stays.
-slow="*nonuniform:*ellipsoid_uniform:*torus_uniform:*bumpy_uniform:Noise/*"
+slow="*nonuniform:*ellipsoid_uniform:*torus_uniform:*bumpy_uniform:Noise/*:SharpCorners.*"
 filter="${SANITIZE_FILTER:--$slow}"
 status=0
 run() { echo "== $*"; "$@" || { echo "FAILED under ASan/UBSan: $*"; status=1; }; }

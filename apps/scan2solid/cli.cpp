@@ -51,11 +51,6 @@ void add_arguments(CLI::App& cli, Arguments& a) {
   // Measured on the bunny: genus 10 and a second, 7-face component
   // without it; genus 8 and one component with lambda 0.2.
   a.crust.noise_lambda = 0.2;
-  // Where scans disagree, single balls of less than the sample spacing
-  // leave tunnels and bridges: the bunny had 8 handles, each one ball of
-  // radius 0.78-0.94 x the spacing; --handles=2 removes them (genus 0, and
-  // the 25 crossing triangle pairs they made go with them).
-  a.crust.handle_factor = 2.0;
   powercrust::app::add_algorithm_options(cli, a.crust);
 }
 

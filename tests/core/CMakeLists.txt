@@ -5,5 +5,6 @@ powercrust_add_test(core_tests
   test_degenerate_input.cpp
   test_practical_parts.cpp
   test_pole_thinning.cpp
-  test_small_handle_removal.cpp)
+  test_small_handle_removal.cpp
+  test_sharp_corners.cpp)
 target_link_libraries(core_tests PRIVATE powercrust_test_support PowerCrust::core)

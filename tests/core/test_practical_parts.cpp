@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <random>
 
@@ -62,6 +63,20 @@ TEST_P(NoisyShape, NoiseTestKeepsASolidNearTheSurface) {
 INSTANTIATE_TEST_SUITE_P(Noise, NoisyShape,
                          testing::Values(NoiseCase{bumpy, 0.002, 0.0, 0.01},
                                          NoiseCase{torus, 0.002, 0.0, 0.01}));
+
+// On clean samples of a smooth surface every Voronoi cell is skinny: where
+// all its vertices lie within lambda of the normal, Lemma 1 bounds nothing
+// and no pole may go (a bug once discarded both poles of such samples).
+TEST(Noise, CleanSmoothSamplesKeepTheirPoles) {
+  const auto samples = sphere().sample(5000, Density::Uniform, 8);
+  Options o;
+  o.noise_lambda = 0.2;
+  o.sharp_corners = true;
+  const Result r = reconstruct(samples, o);
+  std::printf("  clean sphere 5k: %zu poles discarded, %zu samples without poles\n",
+              r.stats.poles_discarded_noise, r.stats.samples_without_poles);
+  EXPECT_LT(r.stats.samples_without_poles, samples.size() / 100);
+}
 
 TEST(Offset, InwardOffsetOfTheUnitSphereIsASphereOfRadius09) {
   Options o;

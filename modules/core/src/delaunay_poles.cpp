@@ -120,6 +120,16 @@ std::vector<std::array<std::int32_t, 2>> choose_pole_cells(const Delaunay& dt,
   return best;
 }
 
+// The direction of the line through s's poles: s -> p1, or where p1's cell
+// reaches a box corner (the unbounded side of a sample on the convex hull,
+// whose farthest vertex points at the corner, not along the normal), p2 -> s.
+Point estimated_normal(const Point& s, const VoronoiVertices& vv,
+                       const std::array<std::int32_t, 2>& poles) {
+  if (vv.touches_box[poles[0]] && poles[1] != kNoPole)
+    return (s - vv.centers[poles[1]]).normalized();
+  return (vv.centers[poles[0]] - s).normalized();
+}
+
 // §6.1: per sample, the smallest LFS lower bound over its Voronoi vertices.
 std::vector<double> skinny_lfs_bounds(const Delaunay& dt, const std::vector<Point>& samples,
                                       const VoronoiVertices& vv,
@@ -130,7 +140,7 @@ std::vector<double> skinny_lfs_bounds(const Delaunay& dt, const std::vector<Poin
     for (int i = 0; i < 4; ++i) {
       const std::int32_t s = c->vertex(i)->info();
       if (s == kCorner || pole_cells[s][0] == kNoPole) continue;
-      const Point normal = (vv.centers[pole_cells[s][0]] - samples[s]).normalized();
+      const Point normal = estimated_normal(samples[s], vv, pole_cells[s]);
       bound[s] = std::min(bound[s], lfs_lower_bound(samples[s], normal, vv.centers[c->info()],
                                                      lambda));
     }
@@ -145,7 +155,11 @@ void apply_noise_test(const std::vector<Point>& samples, const VoronoiVertices& 
   for (std::size_t s = 0; s < samples.size(); ++s) {
     bool failed = false;
     for (std::int32_t& cell : pole_cells[s]) {
-      if (cell == kNoPole || (vv.centers[cell] - samples[s]).norm() >= bound[s]) continue;
+      // An infinite bound: every Voronoi vertex lies within lambda of the
+      // normal, the cell is skinny and nothing bounds LFS from below.
+      if (cell == kNoPole || !std::isfinite(bound[s]) ||
+          (vv.centers[cell] - samples[s]).norm() >= bound[s])
+        continue;
       cell = kNoPole;
       failed = true;
     }

@@ -79,9 +79,11 @@ struct Options {
   // radius at most handle_factor times the local sample spacing (the largest
   // nearest-neighbour distance of the samples on the ball) are relabeled, so
   // handles of the shape itself, spanned by balls far larger than the
-  // spacing, stay. For scans whose overlaps disagree slightly; not in the
-  // paper. 0 = off.
-  double handle_factor = 0.0;
+  // spacing, stay; a tunnel that narrow cannot be resolved by the samples.
+  // Not in the paper (0 = off, the paper as written). Measured: the bunny
+  // scans had 8 such handles (balls of 0.78-0.94 x the spacing), a 20k cube
+  // sample one; tori keep their genus at any factor.
+  double handle_factor = 2.0;
 
   // Crust vertices closer than this (relative to the samples' bounding-box
   // diagonal) along a crust edge become one vertex. Where many polar balls
