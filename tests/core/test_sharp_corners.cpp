@@ -2,7 +2,8 @@
 // §6.2 sharp corners: samples whose Voronoi cell fails the skinnyness test
 // lose both poles, so the faces of the flat sides extend and meet at the
 // edge. Measured as the distance from points on the true edges and corners
-// to the crust: closer than without, on average and at the worst point.
+// to the crust: closer than without on average; the worst point, at a
+// corner, stays about one spacing away with or without.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -43,7 +44,7 @@ void expect_sharper(const char* name, const SharpShape& shape) {
   // stays about one spacing away (measured 1.0-1.15 x sqrt(area / n)).
   EXPECT_LT(sharp.distance.mean, 0.9 * plain.distance.mean);
   EXPECT_LT(sharp.distance.mean, 0.15 * shape.spacing());
-  EXPECT_LE(sharp.distance.max, plain.distance.max);
+  EXPECT_LE(sharp.distance.max, 1.2 * shape.spacing()) << "the worst point, a corner";
 }
 
 TEST(SharpCorners, CubeEdgesAndCornersComeCloser) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <algorithm>
+#include <array>
 #include <numeric>
+#include <unordered_set>
 
 #include "internal/crust_cleanup.h"
 #include "internal/union_find.h"
@@ -127,6 +129,21 @@ std::vector<Index> short_edge_clusters(const Crust& crust, double tolerance) {
   return cluster;
 }
 
+// A welded vertex sits at the centre of the vertices it replaces: moving
+// them less than welding onto one of them would, so faces next to the
+// cluster do not fold over their neighbours.
+void move_to_cluster_centres(const std::vector<Point>& before,
+                             const std::vector<Index>& representative, std::vector<Point>& after) {
+  std::vector<Point> sum(before.size(), Point::Zero());
+  std::vector<std::uint32_t> count(before.size(), 0);
+  for (Index v = 0; v < before.size(); ++v) {
+    sum[representative[v]] += before[v];
+    ++count[representative[v]];
+  }
+  for (Index v = 0; v < before.size(); ++v)
+    if (count[v] > 1) after[v] = sum[v] / count[v];
+}
+
 }  // namespace
 
 // The unwelded crust is a manifold by construction. A cluster whose welding
@@ -149,6 +166,7 @@ void weld_short_edges(Crust& crust, double tolerance, CleanupCounts& counts) {
         clean = false;
       }
     if (!clean) continue;
+    move_to_cluster_centres(crust.vertices, representative, welded.vertices);
     for (Index v = 0; v < cluster.size(); ++v) attempt.vertices_welded += representative[v] != v;
     counts.vertices_welded += attempt.vertices_welded;
     counts.faces_dropped += attempt.faces_dropped;
@@ -224,6 +242,72 @@ void separate_touching_vertices(Crust& crust, double gap, CleanupCounts& counts)
     crust.vertices[v] += towards * (std::min(gap, 0.1 * length) / length);
     ++counts.vertices_separated;
   }
+}
+
+namespace {
+
+// Per vertex, the face and the two neighbours of each of its first two
+// corners; count is the number of corners.
+struct TwoCorners {
+  std::uint32_t count = 0;
+  std::array<std::uint32_t, 2> face{};
+  std::array<std::array<Index, 2>, 2> around{};
+};
+
+std::uint64_t edge_key(Index a, Index b) {
+  return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+}
+
+std::vector<TwoCorners> two_corner_vertices(const Crust& crust,
+                                            std::unordered_set<std::uint64_t>& edges) {
+  std::vector<TwoCorners> tc(crust.vertices.size());
+  for (std::uint32_t f = 0; f < crust.faces.size(); ++f) {
+    const Index* c = crust.faces.begin(f);
+    const std::uint32_t n = crust.faces.degree(f);
+    for (std::uint32_t k = 0; k < n; ++k) {
+      TwoCorners& t = tc[c[k]];
+      if (t.count < 2) {
+        t.face[t.count] = f;
+        t.around[t.count] = {std::min(c[(k + n - 1) % n], c[(k + 1) % n]),
+                             std::max(c[(k + n - 1) % n], c[(k + 1) % n])};
+      }
+      ++t.count;
+      edges.insert(edge_key(c[k], c[(k + 1) % n]));
+    }
+  }
+  return tc;
+}
+
+}  // namespace
+
+void dissolve_two_face_vertices(Crust& crust, CleanupCounts& counts) {
+  std::unordered_set<std::uint64_t> edges;
+  const std::vector<TwoCorners> tc = two_corner_vertices(crust, edges);
+  std::vector<std::uint32_t> degree(crust.faces.size());
+  for (std::uint32_t f = 0; f < crust.faces.size(); ++f) degree[f] = crust.faces.degree(f);
+  std::vector<std::uint8_t> dissolve(crust.vertices.size(), 0);
+  for (Index v = 0; v < tc.size(); ++v) {
+    const TwoCorners& t = tc[v];
+    if (t.count != 2 || t.face[0] == t.face[1] || t.around[0] != t.around[1]) continue;
+    const Index a = t.around[0][0], b = t.around[0][1];
+    if (dissolve[a] || dissolve[b] || edges.count(edge_key(a, b))) continue;
+    if (degree[t.face[0]] <= 3 || degree[t.face[1]] <= 3) continue;
+    dissolve[v] = 1;
+    --degree[t.face[0]], --degree[t.face[1]];
+    edges.insert(edge_key(a, b));
+    ++counts.vertices_dissolved;
+  }
+  if (counts.vertices_dissolved == 0) return;
+  Polygons kept;
+  std::vector<Index> corners;
+  for (std::size_t f = 0; f < crust.faces.size(); ++f) {
+    corners.clear();
+    for (const Index* c = crust.faces.begin(f); c != crust.faces.end(f); ++c)
+      if (!dissolve[*c]) corners.push_back(*c);
+    kept.add(corners.data(), corners.data() + corners.size());
+  }
+  crust.faces = std::move(kept);
+  compact_vertices(crust);
 }
 
 }  // namespace powercrust::internal

@@ -21,7 +21,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 #include <numeric>
 #include <unordered_map>
 #include <vector>
@@ -32,11 +31,6 @@ namespace powercrust::internal {
 namespace {
 
 constexpr double kContainmentSlack = 0.2;
-// ... but for a ball touching a box corner never more than this many
-// sample spacings: such a huge ball far outside a convex region may
-// otherwise poke out of its container by more than the features around it
-// (a cylinder standing on a cube got a handle).
-constexpr double kHullSlackSpacings = 2.0;
 
 // Kept balls bucketed by radius octave (level = binary exponent of the
 // radius) and, within a level, by centre in cubes of side
@@ -112,15 +106,11 @@ struct ThinningTest {
   const std::vector<Point>& samples;
   double factor;
 
-  // How far ball b may reach outside a ball that stands in for it.
-  double slack(std::int32_t b) const {
-    const double rb = poles.radii[b];
-    if (!poles.touches_box[b]) return kContainmentSlack * rb;
-    double spacing = std::numeric_limits<double>::infinity();
-    for (std::int32_t s : poles.ball_samples[b])
-      if (s != kNoPole) spacing = std::min(spacing, poles.sample_spacing[s]);
-    return std::min(kContainmentSlack * rb, kHullSlackSpacings * spacing);
-  }
+  // How far ball b may reach outside a ball that stands in for it. (Huge
+  // balls touching a box corner get the same slack: where one pokes out
+  // past a concave edge, the crust may get a bridge one ball thick, which
+  // small_handle_removal takes away; measured on a 100k cylinder on a cube.)
+  double slack(std::int32_t b) const { return kContainmentSlack * poles.radii[b]; }
 
   // Can kept ball a stand in for ball b, given b's slack?
   bool covers(std::int32_t a, std::int32_t b, double slack_b) const {

@@ -128,10 +128,11 @@ constexpr double kTouchingGap = 0.01;
 void clean_crust(double tolerance, Result& r) {
   internal::CleanupCounts counts;
   internal::weld_short_edges(r.crust, tolerance, counts);
+  internal::dissolve_two_face_vertices(r.crust, counts);
   internal::split_non_manifold_vertices(r.crust, counts);
   internal::separate_touching_vertices(r.crust, kTouchingGap * tolerance, counts);
   r.stats.crust_vertices_separated = counts.vertices_separated;
-  r.stats.crust_vertices_welded = counts.vertices_welded;
+  r.stats.crust_vertices_welded = counts.vertices_welded + counts.vertices_dissolved;
   r.stats.degenerate_faces_dropped += counts.faces_dropped;
   r.stats.non_manifold_vertices_split = counts.vertices_duplicated;
 }

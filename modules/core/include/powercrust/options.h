@@ -23,8 +23,7 @@ struct Options {
   // handed over) when a larger kept ball A stands in for it: B lies inside
   // A grown by 0.2 r_B, and every sample on B's surface is within
   // pole_thinning times its nearest-neighbour spacing of A's surface (a
-  // ball touching a box corner only goes for another such ball, with a
-  // slack of at most 2 sample spacings instead of 0.2 r_B). This is
+  // ball touching a box corner only goes for another such ball). This is
   // §7.3's redundancy test applied to all poles before labeling, largest
   // first; a ball so deep inside another would get its label anyway. It
   // keeps the power diagram near-linear on tubes, where thousands of nearly

@@ -10,6 +10,7 @@ struct CleanupCounts {
   std::size_t faces_split = 0;         // a pinched polygon became several
   std::size_t vertices_duplicated = 0; // to resolve non-manifold vertices
   std::size_t vertices_separated = 0;  // moved off a vertex of another sheet
+  std::size_t vertices_dissolved = 0;  // on two faces only, between the same neighbours
 };
 
 // Degenerate power vertices: where five or more polar balls meet in one
@@ -18,6 +19,14 @@ struct CleanupCounts {
 // Welds the ends of every crust edge shorter than tolerance, collapses the
 // repeated corners this leaves, drops faces with fewer than three corners.
 void weld_short_edges(Crust& crust, double tolerance, CleanupCounts& counts);
+
+// Welding can leave a vertex on just two faces, between the same two
+// neighbours in both: a bend in the seam between two faces, not a corner of
+// the surface. Where it bends into one face, that face is no longer convex
+// and its fan triangles overlap the other face; the vertex is removed from
+// both (never where a face would drop below three corners or the two
+// neighbours are already joined by an edge).
+void dissolve_two_face_vertices(Crust& crust, CleanupCounts& counts);
 
 // Where inner cells touch only at a vertex, the faces around that vertex
 // form several fans; each fan after the first gets its own copy of the
