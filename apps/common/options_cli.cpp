@@ -30,29 +30,31 @@ void add_basic_options(CLI::App& cli, Options& o) {
   cli.add_option("--threads", o.threads, "Worker threads (0 = all cores; accepted, no phase runs in parallel yet)")->capture_default_str();
 }
 
-void add_practical_options(CLI::App& cli, Options& o) {
-  cli.add_option("--noise", o.noise_lambda,
-                 std::string("Skinnyness test of §6.1 with LAMBDA, the estimate of r' (alone: ") +
-                     kDefaultLambda + "; write --noise=L before positional arguments)")
+// An option whose value may be left out: alone it means `alone`.
+CLI::Option* add_optional_value(CLI::App& cli, const char* name, double& field, const char* alone,
+                                const char* help_before, const char* help_after) {
+  return cli.add_option(name, field, std::string(help_before) + alone + help_after)
       ->expected(0, 1)
-      ->default_str(kDefaultLambda)
+      ->default_str(alone);
+}
+
+void add_practical_options(CLI::App& cli, Options& o) {
+  add_optional_value(cli, "--noise", o.noise_lambda, kDefaultLambda,
+                     "Skinnyness test of §6.1 with LAMBDA, the estimate of r' (alone: ",
+                     "; write --noise=L before positional arguments)")
       ->check(CLI::Range(0.0, 0.99));
   cli.add_flag("--sharp", o.sharp_corners,
                "Sharp corners (§6.2): a sample failing the noise test loses both poles "
                "(implies --noise)");
-  cli.add_option("--holes", o.hole_factor,
-                 std::string("Leave holes (§7.1) where deeply intersecting inner and outer balls "
-                             "exceed FACTOR x the sample spacing (alone: ") +
-                     kDefaultHoleFactor + ")")
-      ->expected(0, 1)
-      ->default_str(kDefaultHoleFactor)
+  add_optional_value(cli, "--holes", o.hole_factor, kDefaultHoleFactor,
+                     "Leave holes (§7.1) where deeply intersecting inner and outer balls exceed "
+                     "FACTOR x the sample spacing (alone: ",
+                     ")")
       ->check(CLI::PositiveNumber);
-  cli.add_option("--handles", o.handle_factor,
-                 std::string("Remove handles one ball thick whose ball is at most FACTOR x the "
-                             "sample spacing (alone: ") +
-                     kDefaultHandleFactor + "; 0 = off)")
-      ->expected(0, 1)
-      ->default_str(kDefaultHandleFactor)
+  add_optional_value(cli, "--handles", o.handle_factor, kDefaultHandleFactor,
+                     "Remove handles one ball thick whose ball is at most FACTOR x the sample "
+                     "spacing (alone: ",
+                     "; 0 = off)")
       ->check(CLI::NonNegativeNumber);
   cli.add_option("--offset", o.offset,
                  "Offset surface (§7.2) at this signed distance, negative = inward");

@@ -20,25 +20,20 @@ SurfaceTopology topology(const Result& r) {
   return check_surface(r.crust.faces, r.crust.vertices.size());
 }
 
-TEST(SmallHandles, TheTorusKeepsItsHandleAtTheDefaultSize) {
-  const auto samples = torus().sample(4000, Density::Uniform, 5);
-  const Result r = reconstruct(samples, with_handle_factor(2));
-  EXPECT_EQ(r.stats.tunnels_filled + r.stats.bridges_cut, 0u);
-  EXPECT_TRUE(topology(r).closed_oriented_manifold());
-  EXPECT_EQ(topology(r).genus(), 1);
-}
-
 // The torus's own handle is many balls thick (its inner balls overlap
 // along the core circle): no single relabeling removes it, so even without
 // the size limit nothing changes. (The handles this does remove, on the
 // bunny scans, are checked by the scan2solid_bunny test.)
-TEST(SmallHandles, TheTorusHandleIsNotOneBallThick) {
+TEST(SmallHandles, TheTorusKeepsItsHandleAtAnySize) {
   const auto samples = torus().sample(4000, Density::Uniform, 5);
-  const Result plain = reconstruct(samples);
+  const Result plain = reconstruct(samples, with_handle_factor(2));  // the default
   const Result r = reconstruct(samples, with_handle_factor(1e9));
-  EXPECT_EQ(r.stats.tunnels_filled + r.stats.bridges_cut, 0u);
+  for (const Result* run : {&plain, &r}) {
+    EXPECT_EQ(run->stats.tunnels_filled + run->stats.bridges_cut, 0u);
+    EXPECT_TRUE(topology(*run).closed_oriented_manifold());
+    EXPECT_EQ(topology(*run).genus(), 1);
+  }
   EXPECT_EQ(r.crust.faces.size(), plain.crust.faces.size());
-  EXPECT_EQ(topology(r).genus(), 1);
 }
 
 // A sphere has no handle: nothing may be relabeled, whatever the size.

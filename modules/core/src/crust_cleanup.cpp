@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <algorithm>
 #include <array>
-#include <numeric>
+#include <cmath>
 #include <unordered_set>
 
 #include "internal/crust_cleanup.h"
@@ -201,19 +201,30 @@ void split_non_manifold_vertices(Crust& crust, CleanupCounts& counts) {
 
 namespace {
 
-// Vertices with another vertex at most gap away (a sweep along x).
+using Cell = std::array<std::int64_t, 3>;
+
+Cell cell_of(const Point& p, double side) {
+  auto index = [side](double x) {
+    return static_cast<std::int64_t>(std::clamp(std::floor(x / side), -4e18, 4e18));
+  };
+  return {index(p.x()), index(p.y()), index(p.z())};
+}
+
+// Vertices with another vertex at most gap away. Vertices sorted by cube
+// of side gap; each looks in the 27 cubes around its own. (A sweep along
+// one axis would be quadratic on a flat face perpendicular to it.)
 std::vector<std::uint8_t> vertices_near_others(const std::vector<Point>& vertices, double gap) {
-  std::vector<Index> order(vertices.size());
-  std::iota(order.begin(), order.end(), Index{0});
-  std::sort(order.begin(), order.end(),
-            [&](Index a, Index b) { return vertices[a].x() < vertices[b].x(); });
+  std::vector<std::pair<Cell, Index>> sorted(vertices.size());
+  for (Index v = 0; v < vertices.size(); ++v) sorted[v] = {cell_of(vertices[v], gap), v};
+  std::sort(sorted.begin(), sorted.end());
   std::vector<std::uint8_t> near(vertices.size(), 0);
-  for (std::size_t i = 0; i < order.size(); ++i)
-    for (std::size_t j = i + 1; j < order.size(); ++j) {
-      const Point& a = vertices[order[i]];
-      const Point& b = vertices[order[j]];
-      if (b.x() - a.x() > gap) break;
-      if ((a - b).squaredNorm() <= gap * gap) near[order[i]] = near[order[j]] = 1;
+  for (const auto& [cell, v] : sorted)
+    for (int d = 0; d < 27; ++d) {
+      const Cell other{cell[0] + d % 3 - 1, cell[1] + d / 3 % 3 - 1, cell[2] + d / 9 - 1};
+      auto it = std::lower_bound(sorted.begin(), sorted.end(), std::make_pair(other, Index{0}));
+      for (; it != sorted.end() && it->first == other; ++it)
+        if (it->second != v && (vertices[it->second] - vertices[v]).squaredNorm() <= gap * gap)
+          near[v] = 1;
     }
   return near;
 }

@@ -165,8 +165,8 @@ class HandleRemover {
     return false;
   }
 
+  // p is small_enough: run() and add_neighbours() only queue such poles.
   bool try_flip(std::int32_t p) {
-    if (!small_enough(p)) return false;
     const Link link = link_of(p);
     const bool is_inner = labels_[p] == PoleLabel::Inner;
     const int own = is_inner ? link.inner_parts : link.outer_parts;
