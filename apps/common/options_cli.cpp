@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "options_cli.h"
 
+#include <cstdlib>
+#include <string>
+
 namespace powercrust::app {
 namespace {
 
@@ -40,9 +43,26 @@ CLI::Option* add_optional_value(CLI::App& cli, const char* name, double& field, 
 
 void add_practical_options(CLI::App& cli, Options& o) {
   add_optional_value(cli, "--noise", o.noise_lambda, kDefaultLambda,
-                     "Skinnyness test of §6.1 with LAMBDA, the estimate of r' (alone: ",
-                     "; write --noise=L before positional arguments)")
+                     "Noisy data: skinnyness test of §6.1 with LAMBDA, the estimate of r' "
+                     "(alone: ",
+                     "), and --outliers 4 --smooth 48 unless given; write --noise=L before "
+                     "positional arguments")
       ->check(CLI::Range(0.0, 0.99));
+  cli.add_option("--outliers", o.outlier_factor,
+                 "Drop samples whose RMS distance to their 24 nearest exceeds F x the average "
+                 "spacing (0 = off)")
+      ->check(CLI::Range(0.0, 1e6));
+  cli.add_option("--smooth", o.smoothing_neighbors,
+                 "Move every sample onto a jet fitted to its K nearest samples, twice "
+                 "(0 = off; else 6 to 1000)")
+      ->check(CLI::Validator(
+          [](const std::string& k) {
+            // A degree-2 jet has six coefficients.
+            const long n = std::strtol(k.c_str(), nullptr, 10);
+            return n == 0 || (n >= 6 && n <= 1000) ? std::string()
+                                                   : "K must be 0 or 6 to 1000, got " + k;
+          },
+          "0 or 6-1000"));
   cli.add_flag("--sharp", o.sharp_corners,
                "Sharp corners (§6.2): a sample failing the noise test loses both poles "
                "(implies --noise)");
@@ -75,6 +95,12 @@ void add_algorithm_options(CLI::App& cli, Options& options) {
 
 void finish_algorithm_options(const CLI::App& cli, Options& o) {
   if (o.sharp_corners && o.noise_lambda <= 0) o.noise_lambda = std::stod(kDefaultLambda);
+  if (cli.count("--noise") > 0 && o.noise_lambda > 0) {
+    Options noisy = o;
+    enable_noise_handling(noisy, o.noise_lambda);
+    if (cli.count("--outliers") == 0) o.outlier_factor = noisy.outlier_factor;
+    if (cli.count("--smooth") == 0) o.smoothing_neighbors = noisy.smoothing_neighbors;
+  }
   if (o.simplify_epsilon > 0 && cli.count("--delta") == 0) o.simplify_delta = o.simplify_epsilon / 4;
 }
 

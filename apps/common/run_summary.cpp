@@ -14,6 +14,14 @@ std::string line(const char* format, std::size_t a, std::size_t b = 0) {
 
 std::vector<std::string> practical_part_report(const Statistics& s, const Options& o) {
   std::vector<std::string> lines;
+  if (o.outlier_factor > 0)
+    lines.push_back(line("outliers          %zu samples removed", s.outliers_removed));
+  if (o.smoothing_neighbors > 0) {
+    char text[160];
+    std::snprintf(text, sizeof text, "smoothing         %zu samples moved, %.3g on average",
+                  s.samples_smoothed, s.mean_smoothing_shift);
+    lines.push_back(text);
+  }
   if (o.noise_lambda > 0)
     lines.push_back(line("noise test        %zu poles discarded, %zu samples without poles",
                          s.poles_discarded_noise, s.samples_without_poles));

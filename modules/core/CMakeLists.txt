@@ -2,6 +2,8 @@
 powercrust_module_library(core
   src/options.cpp
   src/input_preparation.cpp
+  src/outlier_removal.cpp
+  src/noise_smoothing.cpp
   src/delaunay_poles.cpp
   src/pole_thinning.cpp
   src/power_diagram.cpp
@@ -17,3 +19,5 @@ powercrust_module_library(core
   src/reconstruct.cpp
 )
 target_link_libraries(powercrust_core PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+# jet_smooth_point_set fits its jets with Eigen.
+set_source_files_properties(src/noise_smoothing.cpp PROPERTIES COMPILE_DEFINITIONS CGAL_EIGEN3_ENABLED)

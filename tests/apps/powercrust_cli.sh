@@ -41,6 +41,8 @@ expect_failure garbage-ply "$work/garbage.ply" -o "$work/out/a.ply"
 expect_failure bad-option "$work/sphere.xyz" -o "$work/out/a.ply" --deep-angle-cos 2
 expect_failure unknown-option "$work/sphere.xyz" -o "$work/out/a.ply" --frobnicate
 expect_failure unknown-extension "$work/sphere.xyz" -o "$work/out/a.xyzw"
+expect_failure too-few-smoothing-neighbours "$work/sphere.xyz" -o "$work/out/a.ply" --smooth 3
+expect_failure negative-outlier-factor "$work/sphere.xyz" -o "$work/out/a.ply" --outliers -1
 expect_failure missing-output-dir "$work/sphere.xyz" -o "$work/out/no/such/dir/a.ply"
 
 if "$app" "$work/sphere.xyz" -o "$work/out/s.ply" --mat "$work/out/m.ply" --quiet 2>"$work/stderr" &&
@@ -55,5 +57,14 @@ if "$app" "$work/nan.xyz" -o "$work/out/n.off" --skip-nonfinite --quiet 2>"$work
   echo "ok   skip-nonfinite: the NaN line skipped, solid written"
 else
   echo "FAIL skip-nonfinite"; cat "$work/stderr"; failures=$((failures + 1))
+fi
+# --noise alone turns on outlier removal and smoothing, and says what they did.
+if "$app" "$work/sphere.xyz" -o "$work/out/noisy.ply" --noise 2>"$work/stderr" &&
+   grep -q '^outliers .* samples removed' "$work/stderr" &&
+   grep -q '^smoothing .* samples moved' "$work/stderr" &&
+   grep -q '^noise test ' "$work/stderr"; then
+  echo "ok   noise: outliers, smoothing and the skinnyness test reported"
+else
+  echo "FAIL noise"; cat "$work/stderr"; failures=$((failures + 1))
 fi
 exit $((failures > 0))

@@ -16,9 +16,9 @@ namespace powercrust::test {
 namespace {
 
 // Either an Error with a message, or a closed oriented manifold crust.
-void expect_error_or_solid(const std::vector<Point>& points) {
+void expect_error_or_solid(const std::vector<Point>& points, const Options& options = {}) {
   try {
-    const Result r = reconstruct(points);
+    const Result r = reconstruct(points, options);
     const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
     EXPECT_TRUE(t.closed_oriented_manifold())
         << "boundary " << t.boundary_edges << " nm-edges " << t.non_manifold_edges
@@ -151,6 +151,36 @@ TEST(DegenerateInput, AnisotropicBoxes) {
   }
 }
 
+// Smoothing fits jets to neighbourhoods that may be flat, collinear or all
+// one point; outlier removal may leave too few points.
+TEST(DegenerateInput, NoiseHandlingOnDegenerateClouds) {
+  Options noisy;
+  enable_noise_handling(noisy);
+  std::vector<Point> lattice, cube_surface, tetrahedron = {Point(0, 0, 0), Point(1, 0, 0),
+                                                           Point(0, 1, 0), Point(0, 0, 1)};
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      for (int k = 0; k < 8; ++k) {
+        lattice.emplace_back(i, j, k);
+        if (i % 7 == 0 || j % 7 == 0 || k % 7 == 0) cube_surface.emplace_back(i, j, k);
+      }
+  expect_error_or_solid(lattice, noisy);
+  expect_error_or_solid(cube_surface, noisy);
+  expect_error_or_solid(tetrahedron, noisy);
+  auto two_clusters = sphere().sample(60, Density::Uniform, 2);
+  for (int i = 0; i < 30; ++i) two_clusters.push_back(two_clusters[i] * 1e-9);
+  expect_error_or_solid(two_clusters, noisy);
+  std::vector<Point> plane;
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 30; ++j) plane.emplace_back(i * 0.1, j * 0.1, 0.0);
+  try {
+    reconstruct(plane, noisy);
+    FAIL() << "a plane bounds no solid";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("one plane"), std::string::npos) << e.what();
+  }
+}
+
 TEST(DegenerateInput, BadOptions) {
   const auto pts = sphere().sample(100, Density::Uniform, 1);
   Options o;
@@ -158,6 +188,12 @@ TEST(DegenerateInput, BadOptions) {
   EXPECT_THROW(reconstruct(pts, o), Error);
   o = Options{};
   o.box_scale = 0.5;
+  EXPECT_THROW(reconstruct(pts, o), Error);
+  o = Options{};
+  o.smoothing_neighbors = 3;
+  EXPECT_THROW(reconstruct(pts, o), Error);
+  o = Options{};
+  o.outlier_factor = -1;
   EXPECT_THROW(reconstruct(pts, o), Error);
 }
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <map>
 #include <random>
+#include <string>
 
 #include "powercrust/reconstruct.h"
 #include "powercrust/surface_check.h"
@@ -39,30 +40,68 @@ struct NoiseCase {
 
 class NoisyShape : public testing::TestWithParam<NoiseCase> {};
 
-TEST_P(NoisyShape, NoiseTestKeepsASolidNearTheSurface) {
+// The whole noise handling (enable_noise_handling: outliers, smoothing, the
+// skinnyness test) against the paper's algorithm on the same points.
+TEST_P(NoisyShape, NoiseHandlingKeepsASolidNearTheSurface) {
   const NoiseCase c = GetParam();
   const Shape shape = c.shape();
   const TriangleMesh reference = shape.reference();
   const double diag = bbox_diagonal(reference.vertices);
-  const auto pts = with_noise(shape.sample(8000, Density::Uniform, 11), c.sigma * diag, c.outliers, 5);
+  const auto pts = with_noise(shape.sample(10000, Density::Uniform, 11), c.sigma * diag, c.outliers, 5);
   Options o;
-  o.noise_lambda = 0.2;
+  enable_noise_handling(o);
   const Result r = reconstruct(pts, o);
   const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
   EXPECT_TRUE(t.closed_oriented_manifold());
   EXPECT_EQ(t.components, 1u);
   EXPECT_EQ(t.genus(), shape.genus);
-  const double with_test = hausdorff(r.crust, reference, 50000);
-  EXPECT_LT(with_test, c.tolerance * diag);
+  const double with_handling = hausdorff(r.crust, reference, 50000);
+  EXPECT_LT(with_handling, c.tolerance * diag);
   const Result plain = reconstruct(pts);
-  std::printf("  %s sigma %.3f outliers %.2f: hausdorff %.4f (plain %.4f) of diagonal, %zu poles discarded\n",
-              shape.name.c_str(), c.sigma, c.outliers, with_test / diag,
-              hausdorff(plain.crust, reference, 50000) / diag, r.stats.poles_discarded_noise);
+  const double without = hausdorff(plain.crust, reference, 50000);
+  EXPECT_LT(with_handling, without);
+  if (c.outliers > 0) {
+    EXPECT_GT(r.stats.outliers_removed, 0u);
+  }
+  std::printf("  %s sigma %.3f outliers %.2f: hausdorff %.4f (plain %.4f, genus %ld) of diagonal, "
+              "%zu outliers removed, %zu poles discarded\n",
+              shape.name.c_str(), c.sigma, c.outliers, with_handling / diag, without / diag,
+              check_surface(plain.crust.faces, plain.crust.vertices.size()).genus(),
+              r.stats.outliers_removed, r.stats.poles_discarded_noise);
 }
 
 INSTANTIATE_TEST_SUITE_P(Noise, NoisyShape,
                          testing::Values(NoiseCase{bumpy, 0.002, 0.0, 0.01},
-                                         NoiseCase{torus, 0.002, 0.0, 0.01}));
+                                         NoiseCase{torus, 0.002, 0.0, 0.01},
+                                         NoiseCase{bumpy, 0.002, 0.01, 0.01},
+                                         NoiseCase{torus, 0.002, 0.01, 0.01},
+                                         NoiseCase{bumpy, 0.01, 0.0, 0.03},
+                                         NoiseCase{torus, 0.01, 0.0, 0.03},
+                                         NoiseCase{bumpy, 0.01, 0.01, 0.03},
+                                         NoiseCase{torus, 0.01, 0.01, 0.03}),
+                         [](const testing::TestParamInfo<NoiseCase>& info) {
+                           const NoiseCase& c = info.param;
+                           return c.shape().name + "_sigma" + std::to_string(int(c.sigma * 1000)) +
+                                  "permille" + (c.outliers > 0 ? "_outliers" : "");
+                         });
+
+// Outlier removal and smoothing in the result: dropped input points map to
+// kNoSample, every other one to a sample; the samples were moved.
+TEST(Noise, OutliersMapToNoSample) {
+  auto pts = sphere().sample(3000, Density::Uniform, 4);
+  pts.emplace_back(3.0, 0.0, 0.0);
+  pts.emplace_back(0.0, -4.0, 0.0);
+  Options o;
+  enable_noise_handling(o);
+  const Result r = reconstruct(pts, o);
+  EXPECT_EQ(r.stats.outliers_removed, 2u);
+  EXPECT_EQ(r.input_to_sample[pts.size() - 1], kNoSample);
+  EXPECT_EQ(r.input_to_sample[pts.size() - 2], kNoSample);
+  for (std::size_t i = 0; i + 2 < pts.size(); ++i) ASSERT_LT(r.input_to_sample[i], r.samples.size());
+  EXPECT_EQ(r.samples.size(), pts.size() - 2);
+  EXPECT_GT(r.stats.mean_smoothing_shift, 0.0);
+  EXPECT_LT(r.stats.mean_smoothing_shift, 0.01);  // clean samples of a sphere barely move
+}
 
 // On clean samples of a smooth surface every Voronoi cell is skinny: where
 // all its vertices lie within lambda of the normal, Lemma 1 bounds nothing

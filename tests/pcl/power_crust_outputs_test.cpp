@@ -184,14 +184,24 @@ TEST(pcl_power_crust_parameters, SettersAndGettersRoundTrip) {
   EXPECT_EQ(pc.getNumberOfThreads(), 3u);
   EXPECT_EQ(pc.getOptions().threads, 3u);
 
-  pc.setNoiseLambda(0.2);
   pc.setSharpCorners(true);
   pc.setHoleFactor(4);
   pc.setHoleIntersectionCosine(-0.7);
   pc.setOffset(-0.05);
   pc.setSimplification(0.1, 0.02);
   pc.setHandleFactor(2);
+  pc.setNoiseHandling(0.3);
+  EXPECT_EQ(pc.getNoiseLambda(), 0.3);
+  EXPECT_GT(pc.getSmoothingNeighbors(), 0u);
+  pc.setOutlierFactor(4);
+  pc.setSmoothing(48, 3);
+  pc.setNoiseLambda(0.2);
   const Options& set = pc.getOptions();
+  EXPECT_EQ(set.outlier_factor, 4.0);
+  EXPECT_EQ(pc.getOutlierFactor(), 4.0);
+  EXPECT_EQ(set.smoothing_neighbors, 48u);
+  EXPECT_EQ(set.smoothing_rounds, 3u);
+  EXPECT_EQ(pc.getSmoothingNeighbors() + pc.getSmoothingRounds(), 51u);
   EXPECT_EQ(set.noise_lambda, 0.2);
   EXPECT_TRUE(set.sharp_corners && pc.getSharpCorners());
   EXPECT_EQ(set.hole_factor, 4.0);
@@ -240,6 +250,17 @@ TEST(pcl_power_crust_parameters, OptionsReachTheAlgorithm) {
   double mean = 0;
   for (const Point& v : r.crust.vertices) mean += v.norm() / double(r.crust.vertices.size());
   EXPECT_NEAR(mean, 0.9, 0.02);
+
+  // Outlier removal reaches the core: a point far outside the sphere goes.
+  auto with_outlier = sphere_points(300);
+  with_outlier.emplace_back(5.0, 5.0, 5.0);
+  pc.setOffset(0);
+  pc.setInputCloud(make_cloud_ptr<pcl::PointXYZ>(with_outlier));
+  pc.setOutlierFactor(4);
+  pc.reconstruct(inner);
+  ASSERT_FALSE(inner.polygons.empty()) << pc.getLastError();
+  EXPECT_EQ(pc.getResult()->stats.outliers_removed, 1u);
+  EXPECT_EQ(pc.getResult()->input_to_sample.back(), kNoSample);
 }
 
 }  // namespace

@@ -21,4 +21,11 @@ if(TARGET scan2solid)
   add_test(NAME scan2solid_bunny
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bunny_solid.sh $<TARGET_FILE:scan2solid>)
   set_tests_properties(scan2solid_bunny PROPERTIES TIMEOUT 600)
+  # A multi-scan set it has never seen: 15 virtual range scans of a torus.
+  add_executable(virtual_scans virtual_scans.cpp)
+  target_link_libraries(virtual_scans PRIVATE Eigen3::Eigen)
+  add_test(NAME scan2solid_unseen_set
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unseen_scan_set.sh $<TARGET_FILE:scan2solid>
+                   $<TARGET_FILE:virtual_scans>)
+  set_tests_properties(scan2solid_unseen_set PROPERTIES TIMEOUT 300)
 endif()

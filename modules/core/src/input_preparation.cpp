@@ -6,6 +6,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include "internal/prepared_samples.h"
+#include "internal/sample_denoising.h"
 #include "powercrust/error.h"
 
 namespace powercrust::internal {
@@ -60,17 +61,71 @@ bool spans_volume(const std::vector<Point>& s) {
   return false;
 }
 
+void require_solid(const std::vector<Point>& samples, const char* after) {
+  if (samples.size() < 4)
+    throw Error(std::string("need at least 4 distinct points") + after + ", got " +
+                std::to_string(samples.size()));
+  if (!spans_volume(samples))
+    throw Error("all " + std::to_string(samples.size()) + " distinct points" + after +
+                " lie on one plane: they bound no solid");
+}
+
+// input_to_sample through a second map from the old samples to new ones.
+void compose(std::vector<Index>& input_to_sample, const std::vector<Index>& old_to_new) {
+  for (Index& s : input_to_sample)
+    if (s != kNoSample) s = old_to_new[s];
+}
+
+void remove_outliers(PreparedSamples& prepared, double factor, Statistics& stats) {
+  const auto outlier = find_outlier_samples(prepared.samples, factor);
+  std::vector<Index> old_to_new(prepared.samples.size(), kNoSample);
+  std::vector<Point> kept;
+  for (std::size_t i = 0; i < prepared.samples.size(); ++i)
+    if (!outlier[i]) {
+      old_to_new[i] = static_cast<Index>(kept.size());
+      kept.push_back(prepared.samples[i]);
+    }
+  stats.outliers_removed = prepared.samples.size() - kept.size();
+  prepared.samples = std::move(kept);
+  compose(prepared.input_to_sample, old_to_new);
+}
+
+// Smoothing may move two samples onto one point; they are merged again.
+void smooth(PreparedSamples& prepared, const Options& o, Statistics& stats,
+            const std::function<void(double)>& fraction) {
+  const std::vector<Point> before = prepared.samples;
+  smooth_samples(prepared.samples, o.smoothing_neighbors, o.smoothing_rounds, fraction);
+  double shift = 0;
+  for (std::size_t i = 0; i < before.size(); ++i) shift += (prepared.samples[i] - before[i]).norm();
+  stats.samples_smoothed = before.size();
+  stats.mean_smoothing_shift = before.empty() ? 0.0 : shift / double(before.size());
+  PreparedSamples merged;
+  merge_duplicates(prepared.samples, merged);
+  compose(prepared.input_to_sample, merged.input_to_sample);
+  prepared.samples = std::move(merged.samples);
+  prepared.duplicates += merged.duplicates;
+}
+
 }  // namespace
+
+void denoise_samples(PreparedSamples& prepared, const Options& o, Statistics& stats,
+                     const ProgressCallback& report) {
+  if (o.outlier_factor <= 0 && o.smoothing_neighbors == 0) return;
+  report(Phase::Denoising, 0.0);
+  if (o.outlier_factor > 0) remove_outliers(prepared, o.outlier_factor, stats);
+  if (o.smoothing_neighbors > 0)
+    smooth(prepared, o, stats, [&](double f) { report(Phase::Denoising, std::min(f, 0.999)); });
+  require_solid(prepared.samples, " after denoising");
+  prepared.bounds = Eigen::AlignedBox3d();
+  for (const Point& p : prepared.samples) prepared.bounds.extend(p);
+  report(Phase::Denoising, 1.0);
+}
 
 PreparedSamples prepare_samples(const std::vector<Point>& points) {
   require_finite(points);
   PreparedSamples out;
   merge_duplicates(points, out);
-  if (out.samples.size() < 4)
-    throw Error("need at least 4 distinct points, got " + std::to_string(out.samples.size()));
-  if (!spans_volume(out.samples))
-    throw Error("all " + std::to_string(out.samples.size()) +
-                " distinct points lie on one plane: they bound no solid");
+  require_solid(out.samples, "");
   for (const Point& p : out.samples) out.bounds.extend(p);
   return out;
 }

@@ -33,13 +33,28 @@ void validate(const Options& o) {
     throw Error("pole_thinning must be in [0, 1], got " + std::to_string(o.pole_thinning));
   if (!(o.handle_factor >= 0.0) || !std::isfinite(o.handle_factor))
     throw Error("handle factor must be a finite number >= 0, got " + std::to_string(o.handle_factor));
+  if (!(o.outlier_factor >= 0.0) || !std::isfinite(o.outlier_factor))
+    throw Error("outlier factor must be a finite number >= 0, got " + std::to_string(o.outlier_factor));
+  if (o.smoothing_neighbors != 0 && (o.smoothing_neighbors < 6 || o.smoothing_neighbors > 1000))
+    throw Error("smoothing needs 6 to 1000 neighbours (0 = off), got " +
+                std::to_string(o.smoothing_neighbors));
+  if (o.smoothing_neighbors != 0 && (o.smoothing_rounds < 1 || o.smoothing_rounds > 20))
+    throw Error("smoothing rounds must be 1 to 20, got " + std::to_string(o.smoothing_rounds));
   if (!(o.weld_tolerance >= 0.0 && o.weld_tolerance <= 1e-3))
     throw Error("weld_tolerance must be in [0, 1e-3], got " + std::to_string(o.weld_tolerance));
+}
+
+void enable_noise_handling(Options& o, double lambda) {
+  o.noise_lambda = lambda;
+  o.outlier_factor = 4.0;
+  o.smoothing_neighbors = 48;
+  o.smoothing_rounds = 2;
 }
 
 const char* phase_name(Phase phase) {
   switch (phase) {
     case Phase::Preparing: return "preparing samples";
+    case Phase::Denoising: return "denoising samples";
     case Phase::Delaunay: return "Delaunay triangulation";
     case Phase::Poles: return "poles";
     case Phase::PowerDiagram: return "power diagram";

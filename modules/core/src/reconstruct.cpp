@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The pipeline of §5, one step per file:
-//   input_preparation -> delaunay_poles (+ pole_thinning) -> power_diagram
+//   input_preparation (+ outlier_removal, noise_smoothing) -> delaunay_poles (+ pole_thinning) -> power_diagram
 //   -> labeling (+ small_handle_removal)
 //   -> [offset_surface, medial_axis_simplification: a new power diagram]
 //   -> crust_extraction (+ intentional_holes, crust_cleanup) -> power_shape
@@ -170,9 +170,10 @@ Result reconstruct(const std::vector<Point>& points, const Options& options,
   report(Phase::Preparing, 0.0);
   internal::PreparedSamples prepared = internal::prepare_samples(points);
   r.stats.input_points = points.size();
+  report(Phase::Preparing, 1.0);
+  internal::denoise_samples(prepared, options, r.stats, report);
   r.stats.samples = prepared.samples.size();
   r.stats.duplicates_merged = prepared.duplicates;
-  report(Phase::Preparing, 1.0);
 
   const internal::PoleSet poles =
       internal::compute_poles(prepared.samples, prepared.bounds, options, report);

@@ -41,6 +41,24 @@ struct Options {
   // closer to s than that bound is discarded. 0 = off. Range [0, 1).
   double noise_lambda = 0.0;
 
+  // Noisy scans, before the Delaunay triangulation (not in the paper). The
+  // skinnyness test handles noise up to about the sample spacing; beyond it
+  // (measured: 20k bumpy sphere and torus with Gaussian noise of 1% of the
+  // diagonal, 1.6 spacings) the crust had genus 190-235 with or without the
+  // test, and after the two steps below the right genus and Hausdorff
+  // distance 0.9-1.1% of the diagonal.
+  // outlier_factor > 0: a sample is dropped when the RMS distance to its 24
+  // nearest samples exceeds outlier_factor times the samples' average
+  // spacing (CGAL::remove_outliers, CGAL::compute_average_spacing). It finds
+  // points far from every surface; those near one are left to smoothing.
+  double outlier_factor = 0.0;
+  // smoothing_neighbors > 0: each sample is moved onto the degree-2 jet
+  // surface fitted to its smoothing_neighbors nearest samples
+  // (CGAL::jet_smooth_point_set), smoothing_rounds times. Rounds sharp
+  // edges: not for clean data. 0 = off; else 6 to 1000 and 1 to 20 rounds.
+  unsigned smoothing_neighbors = 0;
+  unsigned smoothing_rounds = 2;
+
   // §6.2 sharp corners: with noise_lambda > 0, a sample failing the test
   // loses both poles (not only the failing one), so that crust faces from
   // the well-sampled sides extend and meet at the sharp edge.
@@ -98,6 +116,11 @@ struct Options {
   // with 2 threads), so both triangulations stay sequential.
   unsigned threads = 0;
 };
+
+// Noise handling for noisy scans, as measured (see outlier_factor): the
+// skinnyness test with lambda, outlier_factor 4, smoothing_neighbors 48.
+// The apps' --noise and pcl::PowerCrust::setNoiseHandling set this.
+void enable_noise_handling(Options& options, double lambda = 0.2);
 
 // Throws powercrust::Error naming the first field out of its range.
 void validate(const Options& options);

@@ -7,6 +7,7 @@ namespace powercrust {
 // The steps of the algorithm (§5), in the order they run.
 enum class Phase {
   Preparing,     // validating and de-duplicating the samples
+  Denoising,     // removing outliers and smoothing (Options::outlier_factor, smoothing_neighbors)
   Delaunay,      // Delaunay triangulation of samples + box corners
   Poles,         // two poles per sample (§5.1)
   PowerDiagram,  // regular triangulation of the polar balls
@@ -15,7 +16,7 @@ enum class Phase {
   Crust,         // power-diagram faces between inner and outer cells
   PowerShape,    // regular-triangulation simplices between inner poles
 };
-constexpr int kPhaseCount = 8;
+constexpr int kPhaseCount = 9;
 
 const char* phase_name(Phase phase);
 

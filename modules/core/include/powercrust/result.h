@@ -13,6 +13,8 @@ namespace powercrust {
 
 using Point = Eigen::Vector3d;
 using Index = std::uint32_t;
+// In Result::input_to_sample: an input point removed as an outlier.
+constexpr Index kNoSample = 0xffffffffu;
 
 enum class PoleLabel : std::uint8_t { Unlabeled = 0, Inner = 1, Outer = 2 };
 
@@ -52,6 +54,9 @@ struct Statistics {
   std::size_t input_points = 0;
   std::size_t samples = 0;             // after merging duplicates
   std::size_t duplicates_merged = 0;
+  std::size_t outliers_removed = 0;     // Options::outlier_factor
+  std::size_t samples_smoothed = 0;    // Options::smoothing_neighbors
+  double mean_smoothing_shift = 0;     // mean distance a sample moved
   std::size_t delaunay_cells = 0;
   std::size_t poles = 0;
   std::size_t hidden_poles = 0;
@@ -84,12 +89,13 @@ struct Statistics {
   std::size_t power_shape_vertices = 0;
   std::size_t power_shape_triangles = 0;
   std::size_t power_shape_edges = 0;
-  std::array<double, 8> phase_seconds{};  // indexed by Phase
+  std::array<double, 9> phase_seconds{};  // indexed by Phase
 };
 
 struct Result {
-  // The samples used: the input without exact duplicates, in input order of
-  // first appearance; input_to_sample maps every input point to one of them.
+  // The samples used: the input without exact duplicates (and without
+  // outliers, smoothed, when asked), in input order of first appearance;
+  // input_to_sample maps every input point to one of them, or to kNoSample.
   std::vector<Point> samples;
   std::vector<Index> input_to_sample;
 

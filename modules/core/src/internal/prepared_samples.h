@@ -4,6 +4,8 @@
 
 #include <Eigen/Geometry>
 
+#include "powercrust/options.h"
+#include "powercrust/progress.h"
 #include "powercrust/result.h"
 
 namespace powercrust::internal {
@@ -19,5 +21,10 @@ struct PreparedSamples {
 
 // Throws powercrust::Error when the points cannot bound a solid.
 PreparedSamples prepare_samples(const std::vector<Point>& points);
+
+// Options::outlier_factor and Options::smoothing_neighbors, when set; then
+// the same checks again. Input points dropped map to kNoSample.
+void denoise_samples(PreparedSamples& prepared, const Options& options, Statistics& stats,
+                     const ProgressCallback& report);
 
 }  // namespace powercrust::internal

@@ -63,6 +63,16 @@ class PowerCrust : public pcl::SurfaceReconstruction<PointInT> {
   // documented in powercrust/options.h. 0 (false) turns a part off.
   void setNoiseLambda(double lambda) { options_.noise_lambda = lambda; }
   double getNoiseLambda() const { return options_.noise_lambda; }
+  // powercrust::enable_noise_handling: the test, outlier removal, smoothing.
+  void setNoiseHandling(double lambda = 0.2) { enable_noise_handling(options_, lambda); }
+  void setOutlierFactor(double factor) { options_.outlier_factor = factor; }
+  double getOutlierFactor() const { return options_.outlier_factor; }
+  void setSmoothing(unsigned neighbors, unsigned rounds = 2) {
+    options_.smoothing_neighbors = neighbors;
+    options_.smoothing_rounds = rounds;
+  }
+  unsigned getSmoothingNeighbors() const { return options_.smoothing_neighbors; }
+  unsigned getSmoothingRounds() const { return options_.smoothing_rounds; }
   void setSharpCorners(bool sharp) { options_.sharp_corners = sharp; }
   bool getSharpCorners() const { return options_.sharp_corners; }
   void setHoleFactor(double factor) { options_.hole_factor = factor; }

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <cstdint>
+#include <utility>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/compute_average_spacing.h>
+#include <CGAL/property_map.h>
+#include <CGAL/remove_outliers.h>
+
+#include "internal/sample_denoising.h"
+
+namespace powercrust::internal {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using IndexedPoint = std::pair<K::Point_3, Index>;
+
+// Enough neighbours that a sample on a surface sees a disc around it, few
+// enough that a cluster of a handful of outliers still looks sparse.
+constexpr unsigned kOutlierNeighbors = 24;
+
+}  // namespace
+
+std::vector<std::uint8_t> find_outlier_samples(const std::vector<Point>& samples, double factor) {
+  std::vector<std::uint8_t> outlier(samples.size(), 0);
+  if (samples.size() <= kOutlierNeighbors) return outlier;
+  std::vector<IndexedPoint> points;
+  points.reserve(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    points.emplace_back(K::Point_3(samples[i].x(), samples[i].y(), samples[i].z()), Index(i));
+  const auto point_map = CGAL::First_of_pair_property_map<IndexedPoint>();
+  const double spacing = CGAL::compute_average_spacing<CGAL::Sequential_tag>(
+      points, kOutlierNeighbors, CGAL::parameters::point_map(point_map));
+  // threshold_percent 100: the distance alone decides, not a quota.
+  const auto first = CGAL::remove_outliers<CGAL::Sequential_tag>(
+      points, kOutlierNeighbors,
+      CGAL::parameters::point_map(point_map).threshold_percent(100.0).threshold_distance(
+          factor * spacing));
+  for (auto it = first; it != points.end(); ++it) outlier[it->second] = 1;
+  return outlier;
+}
+
+}  // namespace powercrust::internal
