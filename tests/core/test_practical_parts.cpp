@@ -208,3 +208,59 @@ TEST(Simplification, RemovesMostOfTheMedialAxisAndKeepsASolid) {
 
 }  // namespace
 }  // namespace powercrust::test
+
+namespace powercrust::test {
+namespace {
+
+// The power shape as triangles over its pole centres; its lone edges are
+// added to `edge_points` as points along them.
+TriangleMesh power_shape_mesh(const Result& r, std::vector<Point>& edge_points) {
+  TriangleMesh m;
+  for (Index p : r.power_shape.vertex_pole) m.vertices.push_back(r.poles[p].center);
+  m.triangles = r.power_shape.triangles;
+  for (const auto& e : r.power_shape.edges)
+    for (int k = 0; k <= 10; ++k)
+      edge_points.push_back(m.vertices[e[0]] + (m.vertices[e[1]] - m.vertices[e[0]]) * (k / 10.0));
+  return m;
+}
+
+// Largest distance from points on one power shape to the triangles of the
+// other (an upper bound where the other has lone edges).
+double power_shape_hausdorff(const Result& a, const Result& b) {
+  std::vector<Point> edges_a, edges_b;
+  const TriangleMesh ma = power_shape_mesh(a, edges_a), mb = power_shape_mesh(b, edges_b);
+  auto from_a = surface_points(ma, 50000, 1), from_b = surface_points(mb, 50000, 2);
+  from_a.insert(from_a.end(), edges_a.begin(), edges_a.end());
+  from_b.insert(from_b.end(), edges_b.begin(), edges_b.end());
+  return std::max(distances(from_a, MeshDistance(mb)).max, distances(from_b, MeshDistance(ma)).max);
+}
+
+// Paper Fig. 16: simplification keeps the stable part of the medial axis,
+// so a clean and a noisy sample give nearly the same simplified axis.
+TEST(Simplification, NoisyAndCleanSamplesGiveTheSameSimplifiedAxis) {
+  const Shape shape = ellipsoid();
+  const double diag = bbox_diagonal(shape.reference().vertices);
+  const auto clean = shape.sample(20000, Density::Uniform, 21);
+  const auto noisy = with_noise(shape.sample(20000, Density::Uniform, 22), 0.002 * diag, 0.0, 5);
+  Options paper;
+  paper.pole_thinning = 0;
+  const std::size_t unsimplified = reconstruct(noisy, paper).power_shape.triangles.size();
+  Options o;
+  enable_noise_handling(o);
+  o.simplify_epsilon = 0.3;
+  o.simplify_delta = 0.01;
+  const Result a = reconstruct(clean, o), b = reconstruct(noisy, o);
+  ASSERT_FALSE(a.power_shape.triangles.empty());
+  ASSERT_FALSE(b.power_shape.triangles.empty());
+  const double apart = power_shape_hausdorff(a, b);
+  std::printf("  simplified axes %.4f of the diagonal apart; triangles %zu -> %zu (clean %zu)\n",
+              apart / diag, unsimplified, b.power_shape.triangles.size(),
+              a.power_shape.triangles.size());
+  EXPECT_LT(apart, 0.02 * diag);
+  EXPECT_GE(unsimplified, 20 * b.power_shape.triangles.size());
+  EXPECT_GE(unsimplified, 20 * a.power_shape.triangles.size());
+  EXPECT_TRUE(check_surface(b.crust.faces, b.crust.vertices.size()).closed_oriented_manifold());
+}
+
+}  // namespace
+}  // namespace powercrust::test

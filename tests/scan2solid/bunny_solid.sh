@@ -5,6 +5,7 @@
 # Takes two runs of about 20 s.
 # usage: bunny_solid.sh SCAN2SOLID_BINARY
 set -uo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
 bin=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -12,15 +13,12 @@ cd "$work" || exit 1
 "$bin" --quiet --json bunny.json || { echo "FAIL: scan2solid exited $?"; exit 1; }
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+# shellcheck source=solid_checks.sh
+source "$here/solid_checks.sh"
 for f in out/bunny_solid.ply out/bunny_solid.om out/bunny_mat.ply bunny.json; do
   [ -s "$f" ] || fail "missing $f"
 done
-crust=$(grep -o '"crust": {[^}]*}' bunny.json)
-echo "$crust"
-grep -q '"closed_2_manifold": true' <<<"$crust" || fail "crust not a closed 2-manifold"
-grep -q '"oriented": true' <<<"$crust" || fail "crust not oriented"
-grep -q '"genus": 0,' <<<"$crust" || fail "genus is not 0"
-grep -q '"components": 1}' <<<"$crust" || fail "not one component"
+expect_solid bunny.json 0
 # The 8 handles that single balls make where the scans disagree are what
 # --handles removes: without it the same run must have them.
 "$bin" --quiet --handles=0 -o plain.ply --json plain.json || true

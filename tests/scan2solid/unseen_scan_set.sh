@@ -5,6 +5,7 @@
 # closed, oriented solid of genus 1 whose vertices lie on the torus.
 # usage: unseen_scan_set.sh SCAN2SOLID_BINARY VIRTUAL_SCANS_BINARY
 set -uo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
 bin=$1
 scans=$2
 work=$(mktemp -d)
@@ -15,14 +16,11 @@ mkdir set && "$scans" set || { echo "FAIL: could not write the scan set"; exit 1
   { cat log.txt; echo "FAIL: scan2solid exited $?"; exit 1; }
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+# shellcheck source=solid_checks.sh
+source "$here/solid_checks.sh"
 [ "$(grep -c '"name":' torus.json)" -eq 15 ] || fail "not all 15 scans in the summary"
 grep -q "ignored 'mesh' line" log.txt || fail "the mesh line was not noted"
-crust=$(grep -o '"crust": {[^}]*}' torus.json)
-echo "$crust"
-grep -q '"closed_2_manifold": true' <<<"$crust" || fail "crust not a closed 2-manifold"
-grep -q '"oriented": true' <<<"$crust" || fail "crust not oriented"
-grep -q '"genus": 1,' <<<"$crust" || fail "genus is not 1"
-grep -q '"components": 1}' <<<"$crust" || fail "not one component"
+expect_solid torus.json 1
 read -r largest mean < <("$scans" --check torus.off)
 echo "vertex distance to the torus: largest $largest m, mean $mean m (diagonal 0.245 m)"
 # 1% and 0.1% of the diagonal.
