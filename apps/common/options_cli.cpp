@@ -10,6 +10,10 @@ namespace {
 // Defaults for the options whose value may be left out (--noise, --holes, --handles),
 // chosen on the test shapes and the bunny scans.
 constexpr const char* kDefaultLambda = "0.2";
+// --sharp without --noise=L: clean samples have a small r'. Measured on 20k
+// cubes and cylinders on cubes, three seeds each: mean edge distance 0.07-0.12
+// spacings at 0.1, 0.12-0.16 at 0.2.
+constexpr double kSharpLambda = 0.1;
 constexpr const char* kDefaultHoleFactor = "4";
 constexpr const char* kDefaultHandleFactor = "2";
 
@@ -65,7 +69,7 @@ void add_practical_options(CLI::App& cli, Options& o) {
           "0 or 6-1000"));
   cli.add_flag("--sharp", o.sharp_corners,
                "Sharp corners (§6.2): a sample failing the noise test loses both poles "
-               "(implies --noise)");
+               "(the test with LAMBDA 0.1 unless --noise=L is given; no smoothing)");
   add_optional_value(cli, "--holes", o.hole_factor, kDefaultHoleFactor,
                      "Leave holes (§7.1) where deeply intersecting inner and outer balls exceed "
                      "FACTOR x the sample spacing (alone: ",
@@ -94,7 +98,7 @@ void add_algorithm_options(CLI::App& cli, Options& options) {
 }
 
 void finish_algorithm_options(const CLI::App& cli, Options& o) {
-  if (o.sharp_corners && o.noise_lambda <= 0) o.noise_lambda = std::stod(kDefaultLambda);
+  if (o.sharp_corners && cli.count("--noise") == 0) o.noise_lambda = kSharpLambda;
   if (cli.count("--noise") > 0 && o.noise_lambda > 0) {
     Options noisy = o;
     enable_noise_handling(noisy, o.noise_lambda);

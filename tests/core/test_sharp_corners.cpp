@@ -2,8 +2,10 @@
 // §6.2 sharp corners: samples whose Voronoi cell fails the skinnyness test
 // lose both poles, so the faces of the flat sides extend and meet at the
 // edge. Measured as the distance from points on the true edges and corners
-// to the crust: closer than without on average; the worst point, at a
-// corner, stays about one spacing away with or without.
+// to the crust: closer than without on average; the worst point stays
+// about one spacing away with or without: on the 20k cube it is a point of
+// an edge whose nearest sample is 1.07 spacings away, a gap in the random
+// sample that the crust cuts across.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -24,7 +26,7 @@ struct EdgeFit {
 
 EdgeFit fit(const SharpShape& shape, bool sharp) {
   Options o;
-  o.noise_lambda = sharp ? 0.2 : 0.0;
+  o.noise_lambda = sharp ? 0.1 : 0.0;  // as the apps' --sharp
   o.sharp_corners = sharp;
   const Result r = reconstruct(shape.samples, o);
   const MeshDistance to_crust(triangulate(r.crust));
@@ -40,11 +42,12 @@ void expect_sharper(const char* name, const SharpShape& shape) {
   EXPECT_TRUE(sharp.closed && plain.closed);
   EXPECT_EQ(sharp.genus, 0);
   EXPECT_EQ(plain.genus, 0);
-  // The mean is what the sharp edges improve; the worst point (a corner)
-  // stays about one spacing away (measured 1.0-1.15 x sqrt(area / n)).
+  // The mean is what the sharp edges improve; the worst point (a gap in
+  // the sample at an edge) stays about one spacing away (measured 1.0-1.15
+  // x sqrt(area / n)).
   EXPECT_LT(sharp.distance.mean, 0.9 * plain.distance.mean);
   EXPECT_LT(sharp.distance.mean, 0.15 * shape.spacing());
-  EXPECT_LE(sharp.distance.max, 1.2 * shape.spacing()) << "the worst point, a corner";
+  EXPECT_LE(sharp.distance.max, 1.2 * shape.spacing()) << "the worst point, at a gap along an edge";
 }
 
 TEST(SharpCorners, CubeEdgesAndCornersComeCloser) {
