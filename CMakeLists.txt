@@ -38,6 +38,15 @@ include(cmake/module_library.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
+# oneTBB runs CGAL's point-set processing (the noise handling) on all cores;
+# without it that runs on one.
+find_package(TBB QUIET CONFIG)
+include(CGAL_TBB_support)
+if(TARGET CGAL::TBB_support)
+  set(POWERCRUST_WITH_TBB ON)
+else()
+  set(POWERCRUST_WITH_TBB OFF)
+endif()
 find_package(OpenMesh REQUIRED CONFIG)
 find_package(PCL 1.10 REQUIRED COMPONENTS common io search kdtree features filters registration surface)
 find_package(CLI11 QUIET CONFIG)

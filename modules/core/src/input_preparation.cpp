@@ -7,6 +7,7 @@
 
 #include "internal/prepared_samples.h"
 #include "internal/sample_denoising.h"
+#include "internal/thread_limit.h"
 #include "powercrust/error.h"
 
 namespace powercrust::internal {
@@ -112,6 +113,7 @@ void denoise_samples(PreparedSamples& prepared, const Options& o, Statistics& st
                      const ProgressCallback& report) {
   if (o.outlier_factor <= 0 && o.smoothing_neighbors == 0) return;
   report(Phase::Denoising, 0.0);
+  const ThreadLimit threads(o.threads);
   if (o.outlier_factor > 0) remove_outliers(prepared, o.outlier_factor, stats);
   if (o.smoothing_neighbors > 0)
     smooth(prepared, o, stats, [&](double f) { report(Phase::Denoising, std::min(f, 0.999)); });

@@ -21,7 +21,7 @@ void smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned ro
       fraction((round + f) / rounds);
       return true;
     };
-    CGAL::jet_smooth_point_set<CGAL::Sequential_tag>(points, neighbors,
+    CGAL::jet_smooth_point_set<CGAL::Parallel_if_available_tag>(points, neighbors,
                                                       CGAL::parameters::callback(advance));
   }
   for (std::size_t i = 0; i < samples.size(); ++i)

@@ -29,10 +29,10 @@ std::vector<std::uint8_t> find_outlier_samples(const std::vector<Point>& samples
   for (std::size_t i = 0; i < samples.size(); ++i)
     points.emplace_back(K::Point_3(samples[i].x(), samples[i].y(), samples[i].z()), Index(i));
   const auto point_map = CGAL::First_of_pair_property_map<IndexedPoint>();
-  const double spacing = CGAL::compute_average_spacing<CGAL::Sequential_tag>(
+  const double spacing = CGAL::compute_average_spacing<CGAL::Parallel_if_available_tag>(
       points, kOutlierNeighbors, CGAL::parameters::point_map(point_map));
   // threshold_percent 100: the distance alone decides, not a quota.
-  const auto first = CGAL::remove_outliers<CGAL::Sequential_tag>(
+  const auto first = CGAL::remove_outliers<CGAL::Parallel_if_available_tag>(
       points, kOutlierNeighbors,
       CGAL::parameters::point_map(point_map).threshold_percent(100.0).threshold_distance(
           factor * spacing));
