@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "options_cli.h"
 
-#include <cstdlib>
 #include <string>
 
 namespace powercrust::app {
@@ -58,15 +57,7 @@ void add_practical_options(CLI::App& cli, Options& o) {
       ->check(CLI::Range(0.0, 1e6));
   cli.add_option("--smooth", o.smoothing_neighbors,
                  "Move every sample onto a jet fitted to its K nearest samples, twice "
-                 "(0 = off; else 6 to 1000)")
-      ->check(CLI::Validator(
-          [](const std::string& k) {
-            // A degree-2 jet has six coefficients.
-            const long n = std::strtol(k.c_str(), nullptr, 10);
-            return n == 0 || (n >= 6 && n <= 1000) ? std::string()
-                                                   : "K must be 0 or 6 to 1000, got " + k;
-          },
-          "0 or 6-1000"));
+                 "(0 = off; else 6 to 1000)");
   cli.add_flag("--sharp", o.sharp_corners,
                "Sharp corners (§6.2): a sample failing the noise test loses both poles "
                "(the test with LAMBDA 0.1 unless --noise=L is given; no smoothing)");
@@ -106,6 +97,7 @@ void finish_algorithm_options(const CLI::App& cli, Options& o) {
     if (cli.count("--smooth") == 0) o.smoothing_neighbors = noisy.smoothing_neighbors;
   }
   if (o.simplify_epsilon > 0 && cli.count("--delta") == 0) o.simplify_delta = o.simplify_epsilon / 4;
+  validate(o);  // before any input is read: a bad combination is one line, no work
 }
 
 }  // namespace powercrust::app

@@ -10,7 +10,9 @@ namespace powercrust::app {
 
 void add_algorithm_options(CLI::App& cli, Options& options);
 // After parsing: the defaults that depend on other options (--sharp implies
-// --noise, --delta defaults to a quarter of --simplify).
+// the noise test, --noise the outlier removal and smoothing, --delta defaults
+// to a quarter of --simplify); then powercrust::validate, which throws
+// powercrust::Error for a value out of its range.
 void finish_algorithm_options(const CLI::App& cli, Options& options);
 
 }  // namespace powercrust::app

@@ -71,6 +71,8 @@ int main(int argc, char** argv) {
   add_arguments(cli, arguments);
   const int parsed = powercrust::app::parse_arguments(cli, argc, argv, "powercrust");
   if (parsed >= 0) return parsed;
-  powercrust::app::finish_algorithm_options(cli, arguments.options);
-  return powercrust::app::run_guarded("powercrust", [&] { return run(arguments); });
+  return powercrust::app::run_guarded("powercrust", [&] {
+    powercrust::app::finish_algorithm_options(cli, arguments.options);
+    return run(arguments);
+  });
 }

@@ -91,7 +91,9 @@ int main(int argc, char** argv) {
   scan2solid::app::add_arguments(cli, arguments);
   const int parsed = powercrust::app::parse_arguments(cli, argc, argv, "scan2solid");
   if (parsed >= 0) return parsed;
-  powercrust::app::finish_algorithm_options(cli, arguments.crust);
   scan2solid::silence_pcl_console();  // errors come back as exceptions
-  return powercrust::app::run_guarded("scan2solid", [&] { return run(arguments); });
+  return powercrust::app::run_guarded("scan2solid", [&] {
+    powercrust::app::finish_algorithm_options(cli, arguments.crust);
+    return run(arguments);
+  });
 }

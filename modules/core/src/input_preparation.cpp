@@ -77,7 +77,7 @@ void compose(std::vector<Index>& input_to_sample, const std::vector<Index>& old_
     if (s != kNoSample) s = old_to_new[s];
 }
 
-void remove_outliers(PreparedSamples& prepared, double factor, Statistics& stats) {
+void drop_outliers(PreparedSamples& prepared, double factor, Statistics& stats) {
   const auto outlier = find_outlier_samples(prepared.samples, factor);
   std::vector<Index> old_to_new(prepared.samples.size(), kNoSample);
   std::vector<Point> kept;
@@ -94,12 +94,9 @@ void remove_outliers(PreparedSamples& prepared, double factor, Statistics& stats
 // Smoothing may move two samples onto one point; they are merged again.
 void smooth(PreparedSamples& prepared, const Options& o, Statistics& stats,
             const std::function<void(double)>& fraction) {
-  const std::vector<Point> before = prepared.samples;
-  smooth_samples(prepared.samples, o.smoothing_neighbors, o.smoothing_rounds, fraction);
-  double shift = 0;
-  for (std::size_t i = 0; i < before.size(); ++i) shift += (prepared.samples[i] - before[i]).norm();
-  stats.samples_smoothed = before.size();
-  stats.mean_smoothing_shift = before.empty() ? 0.0 : shift / double(before.size());
+  stats.mean_smoothing_shift =
+      smooth_samples(prepared.samples, o.smoothing_neighbors, o.smoothing_rounds, fraction);
+  stats.samples_smoothed = prepared.samples.size();
   PreparedSamples merged;
   merge_duplicates(prepared.samples, merged);
   compose(prepared.input_to_sample, merged.input_to_sample);
@@ -114,7 +111,7 @@ void denoise_samples(PreparedSamples& prepared, const Options& o, Statistics& st
   if (o.outlier_factor <= 0 && o.smoothing_neighbors == 0) return;
   report(Phase::Denoising, 0.0);
   const ThreadLimit threads(o.threads);
-  if (o.outlier_factor > 0) remove_outliers(prepared, o.outlier_factor, stats);
+  if (o.outlier_factor > 0) drop_outliers(prepared, o.outlier_factor, stats);
   if (o.smoothing_neighbors > 0)
     smooth(prepared, o, stats, [&](double f) { report(Phase::Denoising, std::min(f, 0.999)); });
   require_solid(prepared.samples, " after denoising");

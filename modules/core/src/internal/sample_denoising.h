@@ -18,7 +18,8 @@ std::vector<std::uint8_t> find_outlier_samples(const std::vector<Point>& samples
 
 // Moves every sample onto the degree-2 jet surface fitted to its
 // `neighbors` nearest samples, `rounds` times. fraction() reports progress.
-void smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned rounds,
+// Returns the mean distance a sample moved.
+double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned rounds,
                     const std::function<void(double)>& fraction);
 
 }  // namespace powercrust::internal
