@@ -10,8 +10,9 @@ namespace {
 // chosen on the test shapes and the bunny scans.
 constexpr const char* kDefaultLambda = "0.2";
 // --sharp without --noise=L: clean samples have a small r'. Measured on 20k
-// cubes and cylinders on cubes, three seeds each: mean edge distance 0.07-0.12
-// spacings at 0.1, 0.12-0.16 at 0.2.
+// cubes and cylinders on cubes, three seeds each: mean edge distance
+// 0.006-0.076 spacings at 0.05, 0.1 and 0.2 alike (the same-label pass does
+// most of the work); at 0.1 the worst point is no farther than at the others.
 constexpr double kSharpLambda = 0.1;
 constexpr const char* kDefaultHoleFactor = "4";
 constexpr const char* kDefaultHandleFactor = "2";
@@ -59,8 +60,9 @@ void add_practical_options(CLI::App& cli, Options& o) {
                  "Move every sample onto a jet fitted to its K nearest samples, twice "
                  "(0 = off; else 6 to 1000)");
   cli.add_flag("--sharp", o.sharp_corners,
-               "Sharp corners (§6.2): a sample failing the noise test loses both poles "
-               "(the test with LAMBDA 0.1 unless --noise=L is given; no smoothing)");
+               "Sharp corners (§6.2): a sample failing the noise test loses both poles, one "
+               "whose poles got one label its second (the test with LAMBDA 0.1 unless "
+               "--noise=L is given; no smoothing)");
   add_optional_value(cli, "--holes", o.hole_factor, kDefaultHoleFactor,
                      "Leave holes (§7.1) where deeply intersecting inner and outer balls exceed "
                      "FACTOR x the sample spacing (alone: ",

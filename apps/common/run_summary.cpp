@@ -25,6 +25,9 @@ std::vector<std::string> practical_part_report(const Statistics& s, const Option
   if (o.noise_lambda > 0)
     lines.push_back(line("noise test        %zu poles discarded, %zu samples without poles",
                          s.poles_discarded_noise, s.samples_without_poles));
+  if (o.sharp_corners)
+    lines.push_back(line("sharp corners     %zu second poles dropped (labeled as the first)",
+                         s.poles_same_side));
   if (o.handle_factor > 0)
     lines.push_back(line("small handles     %zu tunnels filled, %zu bridges cut", s.tunnels_filled,
                          s.bridges_cut));

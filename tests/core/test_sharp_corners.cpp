@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // §6.2 sharp corners: samples whose Voronoi cell fails the skinnyness test
-// lose both poles, so the faces of the flat sides extend and meet at the
-// edge. Measured as the distance from points on the true edges and corners
-// to the crust: closer than without on average; the worst point stays
-// about one spacing away with or without: on the 20k cube it is a point of
-// an edge whose nearest sample is 1.07 spacings away, a gap in the random
-// sample that the crust cuts across.
+// lose both poles, and samples whose two poles got the same label lose the
+// second, so the faces of the flat sides extend and meet at the edge.
+// Measured as the distance from points on the true edges and corners to
+// the crust, in mean sample spacings sqrt(area / n) of a random sample:
+// within one spacing everywhere and closer than without, worst point and
+// mean alike.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -42,12 +42,9 @@ void expect_sharper(const char* name, const SharpShape& shape) {
   EXPECT_TRUE(sharp.closed && plain.closed);
   EXPECT_EQ(sharp.genus, 0);
   EXPECT_EQ(plain.genus, 0);
-  // The mean is what the sharp edges improve; the worst point (a gap in
-  // the sample at an edge) stays about one spacing away (measured 1.0-1.15
-  // x sqrt(area / n)).
-  EXPECT_LT(sharp.distance.mean, 0.9 * plain.distance.mean);
-  EXPECT_LT(sharp.distance.mean, 0.15 * shape.spacing());
-  EXPECT_LE(sharp.distance.max, 1.2 * shape.spacing()) << "the worst point, at a gap along an edge";
+  EXPECT_LT(sharp.distance.mean, 0.75 * plain.distance.mean);
+  EXPECT_LT(sharp.distance.max, plain.distance.max);
+  EXPECT_LT(sharp.distance.max, shape.spacing());
 }
 
 TEST(SharpCorners, CubeEdgesAndCornersComeCloser) {
@@ -56,6 +53,22 @@ TEST(SharpCorners, CubeEdgesAndCornersComeCloser) {
 
 TEST(SharpCorners, ConvexAndConcaveEdgesOfACylinderOnACube) {
   expect_sharper("cylinder on cube 20k", sampled_cylinder_on_cube(20000, 2));
+}
+
+// --sharp on a shape without edges must not change what it is: the poles it
+// drops must not join or part sheets of the solid.
+TEST(SharpCorners, SmoothTorusKeepsItsGenusAndSurface) {
+  const Shape shape = torus();
+  const auto samples = shape.sample(10000, Density::Uniform, 6);
+  Options o;
+  o.noise_lambda = 0.1;
+  o.sharp_corners = true;
+  const Result r = reconstruct(samples, o);
+  const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
+  EXPECT_TRUE(t.closed_oriented_manifold());
+  EXPECT_EQ(t.genus(), 1);
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_LT(hausdorff(r.crust, shape.reference(), 50000), 0.01 * bbox_diagonal(samples));
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 # The main job as the README runs it: scan2solid with no arguments on the
 # shipped bunny scans must give one closed, oriented solid of genus 0 (the
 # bunny has no handle) and its medial axis.
-# Takes two runs of about 20 s.
+# Takes three runs of about 20 s.
 # usage: bunny_solid.sh SCAN2SOLID_BINARY
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -24,5 +24,9 @@ expect_solid bunny.json 0
 "$bin" --quiet --handles=0 -o plain.ply --json plain.json || true
 grep -q '"genus": 0,' plain.json && fail "genus 0 even without --handles: the test above proves nothing"
 grep -o '"genus": [0-9]*' plain.json
+# --sharp drops poles after the labeling (1,423 here) and one of them joins
+# two sheets; the handles of the new power diagram go too: still genus 0.
+"$bin" --quiet --sharp -o sharp.ply --json sharp.json || fail "scan2solid --sharp exited $?"
+expect_solid sharp.json 0
 [ "$failures" -eq 0 ] && echo "bunny: closed, oriented, genus 0, one piece"
 exit "$failures"

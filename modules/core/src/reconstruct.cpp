@@ -2,7 +2,7 @@
 // The pipeline of §5, one step per file:
 //   input_preparation (+ outlier_removal, noise_smoothing) -> delaunay_poles (+ pole_thinning) -> power_diagram
 //   -> labeling (+ small_handle_removal)
-//   -> [offset_surface, medial_axis_simplification: a new power diagram]
+//   -> [sharp_corners, offset_surface, medial_axis_simplification: a new power diagram]
 //   -> crust_extraction (+ intentional_holes, crust_cleanup) -> power_shape
 #include <algorithm>
 #include <chrono>
@@ -56,7 +56,9 @@ struct FinalBalls {
   std::vector<PoleLabel> labels;
 };
 
-bool refines(const Options& o) { return o.offset != 0.0 || o.simplify_epsilon > 0.0; }
+bool refines(const Options& o) {
+  return o.sharp_corners || o.offset != 0.0 || o.simplify_epsilon > 0.0;
+}
 
 FinalBalls refine_balls(const internal::PoleSet& poles, const std::vector<Point>& samples,
                         const internal::PowerDiagram& diagram,
@@ -64,12 +66,14 @@ FinalBalls refine_balls(const internal::PoleSet& poles, const std::vector<Point>
   std::vector<std::uint8_t> keep(poles.size(), 1);
   std::vector<double> radii = poles.radii;
   internal::RefinementCounts counts;
+  if (o.sharp_corners) internal::drop_same_side_poles(poles, labels, keep, counts);
   if (o.simplify_epsilon > 0) {
     internal::remove_unstable_balls(poles, samples, o.simplify_epsilon, keep, counts);
     internal::remove_redundant_balls(poles.centers, radii, labels, diagram, o.simplify_delta,
                                      keep, counts);
   }
   if (o.offset != 0.0) internal::offset_balls(labels, o.offset, radii, keep, counts);
+  st.poles_same_side = counts.same_side;
   st.poles_unstable = counts.unstable;
   st.poles_redundant = counts.redundant;
   st.balls_dropped_offset = counts.dropped_by_offset;
@@ -152,6 +156,20 @@ void count_outputs(Result& r) {
   r.stats.power_shape_edges = r.power_shape.edges.size();
 }
 
+// The sharp-corner pass can join two sheets of a thin part through the ball
+// it drops (measured: one bridge in the bunny scans); the new diagram's
+// small handles go as the first diagram's did.
+void remove_new_handles(const internal::PoleSet& poles, const internal::PowerDiagram& diagram,
+                        const Options& o, FinalBalls& balls, std::vector<PoleLabel>& labels,
+                        Statistics& st) {
+  const auto handles = internal::remove_small_handles(poles, balls.ball_pole, diagram,
+                                                      o.handle_factor, balls.labels);
+  st.tunnels_filled += handles.tunnels_filled;
+  st.bridges_cut += handles.bridges_cut;
+  for (std::size_t b = 0; b < balls.ball_pole.size(); ++b)
+    labels[balls.ball_pole[b]] = balls.labels[b];
+}
+
 FinalBalls all_balls(const internal::PoleSet& poles, const std::vector<PoleLabel>& labels) {
   FinalBalls fb{std::vector<std::int32_t>(poles.size()), poles.centers, poles.radii, labels};
   for (std::size_t p = 0; p < poles.size(); ++p) fb.ball_pole[p] = static_cast<std::int32_t>(p);
@@ -190,13 +208,15 @@ Result reconstruct(const std::vector<Point>& points, const Options& options,
     report(Phase::Refinement, 0.0);
     balls = refine_balls(poles, prepared.samples, diagram, labels, options, r.stats);
     diagram = internal::compute_power_diagram(balls.centers, balls.radii, {});
+    if (r.stats.poles_same_side > 0)
+      remove_new_handles(poles, diagram, options, balls, labels, r.stats);
     report(Phase::Refinement, 1.0);
   }
   r.stats.power_cells = diagram.finite_cells;
   copy_poles(poles, balls, diagram, labels, r);
   if (std::find(balls.labels.begin(), balls.labels.end(), PoleLabel::Inner) == balls.labels.end())
     throw Error(r.stats.inner_poles == 0 ? "no pole was labeled inner: the points enclose no volume"
-                                         : "the offset or simplification removed every inner ball");
+                                         : "the sharp-corner pass, offset or simplification removed every inner ball");
 
   r.crust = internal::extract_crust(diagram, balls.labels, hole_filter(poles, balls, options),
                                     r.stats.degenerate_faces_dropped, r.stats.faces_omitted_holes,

@@ -61,7 +61,11 @@ struct Options {
 
   // §6.2 sharp corners: with noise_lambda > 0, a sample failing the test
   // loses both poles (not only the failing one), so that crust faces from
-  // the well-sampled sides extend and meet at the sharp edge.
+  // the well-sampled sides extend and meet at the sharp edge. After the
+  // labeling, a sample whose two poles got the same label also loses its
+  // second pole (a small ball in the edge that sticks out of both faces);
+  // the power diagram of the remaining balls is recomputed, and its small
+  // handles (handle_factor) are removed again.
   bool sharp_corners = false;
 
   // §7.1 intentional holes: when > 0, a crust face is omitted if its inner

@@ -65,6 +65,7 @@ struct Statistics {
   std::size_t power_cells = 0;         // finite regular-triangulation cells
   std::size_t poles_discarded_noise = 0;   // §6.1 skinnyness test
   std::size_t samples_without_poles = 0;   // §6.2 both poles discarded
+  std::size_t poles_same_side = 0;         // §6.2 second pole labeled as the first
   std::size_t poles_thinned = 0;           // inside a larger pole (Options::pole_thinning)
   std::size_t tunnels_filled = 0;          // outer poles relabeled (Options::handle_factor)
   std::size_t bridges_cut = 0;             // inner poles relabeled (Options::handle_factor)

@@ -20,4 +20,11 @@ struct HandleRemovalCounts {
 HandleRemovalCounts remove_small_handles(const PoleSet& poles, const PowerDiagram& diagram,
                                          double size_factor, std::vector<PoleLabel>& labels);
 
+// The same on the power diagram of some of the poles: ball b is pole
+// ball_pole[b], with label ball_labels[b].
+HandleRemovalCounts remove_small_handles(const PoleSet& poles,
+                                         const std::vector<std::int32_t>& ball_pole,
+                                         const PowerDiagram& diagram, double size_factor,
+                                         std::vector<PoleLabel>& ball_labels);
+
 }  // namespace powercrust::internal
