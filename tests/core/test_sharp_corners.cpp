@@ -8,6 +8,7 @@
 // mean alike.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "powercrust/reconstruct.h"
@@ -69,6 +70,29 @@ TEST(SharpCorners, SmoothTorusKeepsItsGenusAndSurface) {
   EXPECT_EQ(t.genus(), 1);
   EXPECT_EQ(t.components, 1u);
   EXPECT_LT(hausdorff(r.crust, shape.reference(), 50000), 0.01 * bbox_diagonal(samples));
+}
+
+// The pass and the offset share one refinement: the inner offset of a cube
+// is a smaller cube, every crust vertex within 10% of eps inside (measured
+// 0.048-0.051 at eps 0.05).
+TEST(SharpCorners, InnerOffsetOfACubeIsASmallerCube) {
+  Options o;
+  o.noise_lambda = 0.1;
+  o.sharp_corners = true;
+  o.offset = -0.05;
+  const Result r = reconstruct(sampled_cube(20000, 3).samples, o);
+  const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
+  EXPECT_TRUE(t.closed_oriented_manifold());
+  EXPECT_EQ(t.genus(), 0);
+  double lo = 1e9, hi = 0, sum = 0;
+  for (const Point& v : r.crust.vertices) {
+    const double depth = 1 - v.cwiseAbs().maxCoeff();
+    lo = std::min(lo, depth), hi = std::max(hi, depth), sum += depth;
+  }
+  std::printf("  depth of the offset crust: %.4f to %.4f, mean %.4f\n", lo, hi,
+              sum / double(r.crust.vertices.size()));
+  EXPECT_GT(lo, 0.045);
+  EXPECT_LT(hi, 0.055);
 }
 
 }  // namespace

@@ -162,8 +162,8 @@ void count_outputs(Result& r) {
 void remove_new_handles(const internal::PoleSet& poles, const internal::PowerDiagram& diagram,
                         const Options& o, FinalBalls& balls, std::vector<PoleLabel>& labels,
                         Statistics& st) {
-  const auto handles = internal::remove_small_handles(poles, balls.ball_pole, diagram,
-                                                      o.handle_factor, balls.labels);
+  const auto handles = internal::remove_small_handles(poles, balls.ball_pole, balls.radii,
+                                                      diagram, o.handle_factor, balls.labels);
   st.tunnels_filled += handles.tunnels_filled;
   st.bridges_cut += handles.bridges_cut;
   for (std::size_t b = 0; b < balls.ball_pole.size(); ++b)
@@ -215,8 +215,9 @@ Result reconstruct(const std::vector<Point>& points, const Options& options,
   r.stats.power_cells = diagram.finite_cells;
   copy_poles(poles, balls, diagram, labels, r);
   if (std::find(balls.labels.begin(), balls.labels.end(), PoleLabel::Inner) == balls.labels.end())
-    throw Error(r.stats.inner_poles == 0 ? "no pole was labeled inner: the points enclose no volume"
-                                         : "the sharp-corner pass, offset or simplification removed every inner ball");
+    throw Error(r.stats.inner_poles == 0
+                    ? "no pole was labeled inner: the points enclose no volume"
+                    : "the sharp-corner pass, offset or simplification removed every inner ball");
 
   r.crust = internal::extract_crust(diagram, balls.labels, hole_filter(poles, balls, options),
                                     r.stats.degenerate_faces_dropped, r.stats.faces_omitted_holes,

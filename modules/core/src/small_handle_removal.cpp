@@ -206,15 +206,16 @@ HandleRemovalCounts remove_small_handles(const PoleSet& poles, const PowerDiagra
 
 HandleRemovalCounts remove_small_handles(const PoleSet& poles,
                                          const std::vector<std::int32_t>& ball_pole,
+                                         const std::vector<double>& ball_radii,
                                          const PowerDiagram& diagram, double size_factor,
                                          std::vector<PoleLabel>& ball_labels) {
   if (!(size_factor > 0)) return {};
   // What the remover reads of a pole: its ball, its samples' spacing.
   PoleSet balls;
   balls.sample_spacing = poles.sample_spacing;
+  balls.radii = ball_radii;
   for (const std::int32_t p : ball_pole) {
     balls.centers.push_back(poles.centers[p]);
-    balls.radii.push_back(poles.radii[p]);
     balls.touches_box.push_back(poles.touches_box[p]);
     balls.ball_samples.push_back(poles.ball_samples[p]);
   }

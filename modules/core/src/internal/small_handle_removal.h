@@ -21,9 +21,11 @@ HandleRemovalCounts remove_small_handles(const PoleSet& poles, const PowerDiagra
                                          double size_factor, std::vector<PoleLabel>& labels);
 
 // The same on the power diagram of some of the poles: ball b is pole
-// ball_pole[b], with label ball_labels[b].
+// ball_pole[b] with radius ball_radii[b] (after an offset) and label
+// ball_labels[b].
 HandleRemovalCounts remove_small_handles(const PoleSet& poles,
                                          const std::vector<std::int32_t>& ball_pole,
+                                         const std::vector<double>& ball_radii,
                                          const PowerDiagram& diagram, double size_factor,
                                          std::vector<PoleLabel>& ball_labels);
 
