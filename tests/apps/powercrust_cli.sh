@@ -67,4 +67,13 @@ if "$app" "$work/sphere.xyz" -o "$work/out/noisy.ply" --noise 2>"$work/stderr" &
 else
   echo "FAIL noise"; cat "$work/stderr"; failures=$((failures + 1))
 fi
+# --sharp: the noise test and the same-label pass report, nothing is smoothed.
+if "$app" "$work/sphere.xyz" -o "$work/out/sharp.ply" --sharp 2>"$work/stderr" &&
+   grep -q '^noise test ' "$work/stderr" &&
+   grep -q '^sharp corners .* second poles dropped' "$work/stderr" &&
+   ! grep -q '^smoothing ' "$work/stderr"; then
+  echo "ok   sharp: the noise test and the sharp-corner pass reported, no smoothing"
+else
+  echo "FAIL sharp"; cat "$work/stderr"; failures=$((failures + 1))
+fi
 exit $((failures > 0))
