@@ -5,8 +5,8 @@
 # (-fno-sanitize-recover=all, halt_on_error), so a report fails the run.
 #   scripts/sanitize.sh          (CI runs it after scripts/test.sh)
 # SANITIZE_FILTER: the core_tests --gtest_filter (default: all but seven
-# of the eight Shapes/ cases, the Noise/ cases, SharpCorners and the noisy-vs-clean
-# simplification, minutes under ASan).
+# of the eight Shapes/ cases, the Noise/ cases, the two SharpCorners edge cases
+# and the noisy-vs-clean simplification, minutes under ASan).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -17,7 +17,7 @@ cmake --build build-asan -j"${JOBS:-2}" --target core_tests powercrust_mesh_test
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # Under ASan each shape of Shapes/ takes 30-60 s: the uniform sphere stays.
-slow="*nonuniform:*ellipsoid_uniform:*torus_uniform:*bumpy_uniform:Noise/*:SharpCorners.*:Simplification.NoisyAndClean*"
+slow="*nonuniform:*ellipsoid_uniform:*torus_uniform:*bumpy_uniform:Noise/*:SharpCorners.*Edges*:Simplification.NoisyAndClean*"
 filter="${SANITIZE_FILTER:--$slow}"
 status=0
 run() { echo "== $*"; "$@" || { echo "FAILED under ASan/UBSan: $*"; status=1; }; }

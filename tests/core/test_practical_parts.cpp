@@ -182,11 +182,6 @@ TEST(Holes, SphereWithAMissingCapHasOneBoundaryLoop) {
               t.boundary_edges);
 }
 
-}  // namespace
-}  // namespace powercrust::test
-
-namespace powercrust::test {
-namespace {
 
 TEST(Simplification, RemovesMostOfTheMedialAxisAndKeepsASolid) {
   const auto pts = bumpy().sample(8000, Density::Uniform, 3);
@@ -206,11 +201,6 @@ TEST(Simplification, RemovesMostOfTheMedialAxisAndKeepsASolid) {
   EXPECT_LT(simple.power_shape.triangles.size() * 20, full.power_shape.triangles.size());
 }
 
-}  // namespace
-}  // namespace powercrust::test
-
-namespace powercrust::test {
-namespace {
 
 // The power shape as triangles over its pole centres; its lone edges are
 // added to `edge_points` as points along them.

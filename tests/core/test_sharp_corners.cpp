@@ -56,15 +56,18 @@ TEST(SharpCorners, ConvexAndConcaveEdgesOfACylinderOnACube) {
   expect_sharper("cylinder on cube 20k", sampled_cylinder_on_cube(20000, 2));
 }
 
-// --sharp on a shape without edges must not change what it is: the poles it
-// drops must not join or part sheets of the solid.
-TEST(SharpCorners, SmoothTorusKeepsItsGenusAndSurface) {
+// --sharp on a clean shape without edges: every sample's poles get opposite
+// labels, so the pass drops nothing and the torus stays as it is. (Where it
+// does drop poles on a smooth surface, the noisy bunny scans, the ctest
+// scan2solid_bunny checks the genus.)
+TEST(SharpCorners, SmoothTorusIsLeftAlone) {
   const Shape shape = torus();
   const auto samples = shape.sample(10000, Density::Uniform, 6);
   Options o;
   o.noise_lambda = 0.1;
   o.sharp_corners = true;
   const Result r = reconstruct(samples, o);
+  EXPECT_EQ(r.stats.poles_same_side, 0u);
   const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
   EXPECT_TRUE(t.closed_oriented_manifold());
   EXPECT_EQ(t.genus(), 1);
@@ -81,6 +84,7 @@ TEST(SharpCorners, InnerOffsetOfACubeIsASmallerCube) {
   o.sharp_corners = true;
   o.offset = -0.05;
   const Result r = reconstruct(sampled_cube(20000, 3).samples, o);
+  EXPECT_GT(r.stats.poles_same_side, 0u);
   const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
   EXPECT_TRUE(t.closed_oriented_manifold());
   EXPECT_EQ(t.genus(), 0);
