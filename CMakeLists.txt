@@ -20,6 +20,7 @@ option(POWERCRUST_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(POWERCRUST_BUILD_BENCH "Build the benchmarks" ON)
 option(POWERCRUST_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(POWERCRUST_FUZZ "Build only the libFuzzer harnesses of tests/fuzz (clang++)" OFF)
+option(POWERCRUST_PYTHON "Build the Python module (when pybind11 and the Python headers are found)" ON)
 
 add_compile_options(-Wall -Wextra)
 if(POWERCRUST_SANITIZE)
@@ -53,7 +54,11 @@ find_package(CLI11 QUIET CONFIG)
 
 add_subdirectory(modules/core)
 add_subdirectory(modules/mesh)
+add_subdirectory(modules/report)
 add_subdirectory(modules/pcl)
+if(POWERCRUST_PYTHON)
+  add_subdirectory(modules/python)  # modules/core and modules/mesh only, never PCL
+endif()
 add_subdirectory(apps)
 add_subdirectory(examples)
 

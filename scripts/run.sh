@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: the bundled Stanford bunny scans -> a watertight solid and its
-# medial axis in out/ (bunny_solid.ply, bunny_solid.om, bunny_mat.ply).
+# medial axis in out/ (bunny_solid.ply, bunny_solid.om, bunny_mat.ply), and
+# the HTML report out/bunny_report.html (open it in a browser, from disk).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh

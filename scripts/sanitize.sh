@@ -13,7 +13,7 @@ scripts/install-deps.sh
 cmake -S . -B build-asan -DPOWERCRUST_SANITIZE=ON -DPOWERCRUST_BUILD_BENCH=OFF \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" \
   -DCMAKE_CXX_FLAGS="-fno-sanitize-recover=all" >/dev/null
-cmake --build build-asan -j"${JOBS:-2}" --target core_tests powercrust_mesh_tests powercrust >/dev/null
+cmake --build build-asan -j"${JOBS:-2}" --target core_tests core_cancel_tests powercrust_mesh_tests powercrust >/dev/null
 export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # Under ASan each shape of Shapes/ takes 30-60 s: the uniform sphere stays.
@@ -23,5 +23,6 @@ status=0
 run() { echo "== $*"; "$@" || { echo "FAILED under ASan/UBSan: $*"; status=1; }; }
 run build-asan/bin/powercrust_mesh_tests --gtest_brief=1
 run build-asan/bin/core_tests --gtest_brief=1 --gtest_filter="$filter"
+run build-asan/bin/core_cancel_tests --gtest_brief=1  # a cancel in every phase leaks nothing
 run tests/apps/powercrust_cli.sh build-asan/bin/powercrust
 exit "$status"

@@ -11,7 +11,7 @@ endfunction()
 
 add_subdirectory(support)
 add_subdirectory(core)
-foreach(area mesh pcl scan2solid apps)
+foreach(area mesh pcl scan2solid apps report python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,9 +1,10 @@
 # Pieces both command-line apps share: terminal progress, option parsing,
-# input options and the memory limit.
+# input options, the memory limit, the HTML report and snapshot.
 add_library(powercrust_app_common STATIC terminal_progress.cpp options_cli.cpp run_summary.cpp
-            app_main.cpp memory_limit.cpp input_options.cpp)
+            app_main.cpp memory_limit.cpp input_options.cpp report_outputs.cpp
+            interrupt.cpp)
 target_include_directories(powercrust_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(powercrust_app_common PUBLIC PowerCrust::core PowerCrust::mesh)
+target_link_libraries(powercrust_app_common PUBLIC PowerCrust::core PowerCrust::mesh PowerCrust::report)
 if(TARGET CLI11::CLI11)
   target_link_libraries(powercrust_app_common PUBLIC CLI11::CLI11)
 endif()

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <new>
 
+#include "interrupt.h"
 #include "powercrust/error.h"
-#include "powercrust/mesh/atomic_file.h"
 
 namespace powercrust::app {
 
@@ -23,9 +23,12 @@ int parse_arguments(CLI::App& cli, int argc, char** argv, const char* name) {
 }
 
 int run_guarded(const char* name, const std::function<int()>& work) {
-  mesh::install_interrupt_cleanup();
+  install_interrupt_handling();
   try {
     return work();
+  } catch (const Cancelled&) {  // Ctrl-C while the library ran (interrupt.h)
+    std::fprintf(stderr, "%s: interrupted\n", name);
+    return 130;
   } catch (const Error& e) {
     std::fprintf(stderr, "%s: %s\n", name, e.what());
   } catch (const std::bad_alloc&) {

@@ -2,7 +2,8 @@
 #pragma once
 // What every command-line app does around its work: parse the options
 // (a parse error is one line and exit 1, --help prints and exits 0), clean
-// up temporary outputs on Ctrl-C, and turn any failure into one line on
+// up temporary outputs on Ctrl-C (or cancel the library's run, interrupt.h:
+// "NAME: interrupted", exit 130), and turn any failure into one line on
 // stderr and exit code 1.
 #include <functional>
 

@@ -69,10 +69,17 @@ void add_practical_options(CLI::App& cli, Options& o) {
                      ")")
       ->check(CLI::PositiveNumber);
   add_optional_value(cli, "--handles", o.handle_factor, kDefaultHandleFactor,
-                     "Remove handles one ball thick whose ball is at most FACTOR x the sample "
-                     "spacing (alone: ",
+                     "Remove handles of the solid whose thinnest cut is below FACTOR x the "
+                     "sample spacing (alone: ",
                      "; 0 = off)")
       ->check(CLI::NonNegativeNumber);
+  cli.add_option("--min-component", o.min_component_volume,
+                 "Remove pieces of the solid whose volume is below F x the largest piece's "
+                 "(0 = keep every piece)")
+      ->check(CLI::Range(0.0, 0.999999))
+      ->capture_default_str();
+  cli.add_flag("--keep-voids", o.keep_voids,
+               "Keep empty voids enclosed by the solid (default: filled)");
   cli.add_option("--offset", o.offset,
                  "Offset surface (§7.2) at this signed distance, negative = inward");
   cli.add_option("--simplify", o.simplify_epsilon,

@@ -31,6 +31,9 @@ std::vector<std::string> practical_part_report(const Statistics& s, const Option
   if (o.handle_factor > 0)
     lines.push_back(line("small handles     %zu tunnels filled, %zu bridges cut", s.tunnels_filled,
                          s.bridges_cut));
+  if (o.min_component_volume > 0 || !o.keep_voids)
+    lines.push_back(line("stray pieces      %zu components removed, %zu voids filled",
+                         s.components_removed, s.voids_filled));
   if (o.hole_factor > 0)
     lines.push_back(line("holes             %zu crust faces omitted", s.faces_omitted_holes));
   if (o.offset != 0)

@@ -5,13 +5,18 @@
 
 #include <cstdio>
 
+#include "interrupt.h"
+
 namespace powercrust::app {
 
 TerminalProgress::TerminalProgress(bool quiet) : quiet_(quiet), tty_(isatty(fileno(stderr))) {}
 
+// Also when quiet: Ctrl-C stops the library through this callback.
 ProgressCallback TerminalProgress::callback() {
-  if (quiet_) return {};
-  return [this](Phase phase, double fraction) { update(phase, fraction); };
+  return [this](Phase phase, double fraction) {
+    throw_if_interrupted();
+    if (!quiet_) update(phase, fraction);
+  };
 }
 
 void TerminalProgress::update(Phase phase, double fraction) {

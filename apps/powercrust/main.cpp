@@ -8,6 +8,7 @@
 
 #include "app_main.h"
 #include "input_options.h"
+#include "interrupt.h"
 #include "memory_limit.h"
 #include "options_cli.h"
 #include "powercrust/mesh/mesh_io.h"
@@ -15,6 +16,7 @@
 #include "powercrust/mesh/poly_mesh.h"
 #include "powercrust/reconstruct.h"
 #include "powercrust/surface_check.h"
+#include "report_outputs.h"
 #include "run_summary.h"
 #include "terminal_progress.h"
 
@@ -24,6 +26,7 @@ struct Arguments {
   std::string input, output, medial_axis;
   bool quiet = false;
   powercrust::app::InputOptions input_options;
+  powercrust::app::ReportOutputs report;
   powercrust::Options options;
 };
 
@@ -33,14 +36,27 @@ void add_arguments(CLI::App& cli, Arguments& a) {
   cli.add_option("-o,--output", a.output, "The solid: .ply, .om, .off, .obj or .stl")->required();
   cli.add_option("--mat", a.medial_axis, "The medial axis (power shape): .ply, .om or .off");
   cli.add_flag("-q,--quiet", a.quiet, "Print nothing but errors");
+  powercrust::app::add_report_options(cli, a.report);
   powercrust::app::add_input_options(cli, a.input_options);
   powercrust::app::add_algorithm_options(cli, a.options);
+}
+
+// --report and --snapshot, if asked for.
+void write_pictures(const Arguments& a, const powercrust::Result& result,
+                    const powercrust::mesh::PolyMesh& solid) {
+  powercrust::report::ReportContent content;
+  content.title = "powercrust: " + a.input;
+  content.extra_summary = {
+      powercrust::app::practical_parts_group(
+          powercrust::app::practical_part_report(result.stats, a.options))};
+  powercrust::app::write_report_outputs(a.report, result, solid, content);
 }
 
 int run(const Arguments& a) {
   namespace pm = powercrust::mesh;
   pm::check_mesh_output(a.output);
   if (!a.medial_axis.empty()) pm::check_mesh_output(a.medial_axis);
+  powercrust::app::check_report_outputs(a.report);
   powercrust::app::TerminalProgress progress(a.quiet);
 
   const pm::PointCloudData cloud = pm::read_point_file(a.input, a.input_options.read);
@@ -49,13 +65,16 @@ int run(const Arguments& a) {
                 (cloud.skipped_nonfinite == 0
                      ? std::string()
                      : " (" + std::to_string(cloud.skipped_nonfinite) + " non-finite skipped)"));
-  const powercrust::Result result = powercrust::reconstruct(cloud.points, a.options,
-                                                            progress.callback());
+  // Ctrl-C cancels the library run (interrupt.h); later, it removes the
+  // half-written output.
+  const powercrust::Result result = powercrust::app::interruptible(
+      [&] { return powercrust::reconstruct(cloud.points, a.options, progress.callback()); });
 
   pm::BuildReport report;
   const pm::PolyMesh solid = pm::crust_mesh(result, &report);
   pm::write_mesh(solid, a.output);
   if (!a.medial_axis.empty()) pm::write_mesh(pm::medial_axis_mesh(result), a.medial_axis);
+  write_pictures(a, result, solid);
 
   const auto topology = powercrust::check_surface(result.crust.faces, result.crust.vertices.size());
   if (!a.quiet) powercrust::app::print_summary(result, a.options, topology, stderr);

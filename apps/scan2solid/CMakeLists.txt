@@ -33,7 +33,8 @@ target_link_libraries(scan2solid_pipeline PUBLIC PowerCrust::core Eigen3::Eigen 
 
 # The app needs the mesh module (point-file reading, mesh writing).
 if(TARGET powercrust_mesh)
-  add_executable(scan2solid main.cpp cli.cpp plan.cpp scan_progress.cpp output_files.cpp)
+  add_executable(scan2solid main.cpp cli.cpp plan.cpp scan_progress.cpp output_files.cpp
+                 report_content.cpp)
   target_link_libraries(scan2solid PRIVATE scan2solid_pipeline powercrust_app_common PowerCrust::mesh)
   # Fallback for finding datasets/ when the binary is not in <build>/bin.
   target_compile_definitions(scan2solid PRIVATE SCAN2SOLID_DATASETS_DIR="${PROJECT_SOURCE_DIR}/datasets")

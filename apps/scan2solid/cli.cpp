@@ -44,6 +44,7 @@ void add_arguments(CLI::App& cli, Arguments& a) {
   cli.add_option("--samples", a.samples,
                  "Also write the merged samples the power crust used (.xyz or .ply)");
   cli.add_flag("-q,--quiet", a.quiet, "Print nothing but errors");
+  powercrust::app::add_report_options(cli, a.report);  // default with no -o: out/NAME_report.html
   add_pipeline_options(cli, a);
   powercrust::app::add_input_options(cli, a.input);
   // Overlapping range scans disagree by the scanner's noise, so §6.1's

@@ -10,6 +10,7 @@
 #include "input_options.h"
 #include "pipeline.h"
 #include "powercrust/options.h"
+#include "report_outputs.h"
 
 namespace scan2solid::app {
 
@@ -21,6 +22,7 @@ struct Arguments {
   bool no_refine = false;
   PipelineOptions pipeline;
   powercrust::app::InputOptions input;  // --skip-nonfinite, --max-memory
+  powercrust::app::ReportOutputs report;  // --report, --snapshot
   powercrust::Options crust;
 };
 

@@ -10,6 +10,7 @@
 
 #include "app_main.h"
 #include "cli.h"
+#include "interrupt.h"
 #include "memory_limit.h"
 #include "options_cli.h"
 #include "output_files.h"
@@ -50,6 +51,8 @@ scan2solid::CrustSummary crust_summary(const powercrust::Result& result,
   scan2solid::CrustSummary c;
   c.removed = powercrust::app::practical_part_report(result.stats, options);
   c.samples = result.samples.size();
+  c.components_removed = result.stats.components_removed;
+  c.voids_filled = result.stats.voids_filled;
   c.vertices = result.crust.vertices.size();
   c.faces = result.crust.faces.size();
   c.topology = powercrust::check_surface(result.crust.faces, result.crust.vertices.size());
@@ -71,8 +74,8 @@ int run(Arguments& a) {
   powercrust::app::check_memory(scans.points.size(), a.input.memory);
 
   powercrust::app::TerminalProgress crust_progress(a.quiet);
-  const powercrust::Result result =
-      powercrust::reconstruct(scans.points, a.crust, crust_progress.callback());
+  const powercrust::Result result = powercrust::app::interruptible(  // Ctrl-C cancels it
+      [&] { return powercrust::reconstruct(scans.points, a.crust, crust_progress.callback()); });
   summary.has_crust = true;
   summary.crust = crust_summary(result, a.crust);
 

@@ -9,6 +9,10 @@
 #include "powercrust/mesh/mesh_io.h"
 #include "powercrust/mesh/point_io.h"
 #include "powercrust/mesh/poly_mesh.h"
+#include "powercrust/report/html_report.h"
+#include "powercrust/report/snapshot.h"
+#include "report_content.h"
+#include "report_outputs.h"
 
 namespace scan2solid::app {
 namespace {
@@ -53,6 +57,16 @@ void write_outputs(const Plan& plan, const powercrust::Result& result, RunSummar
   if (!plan.samples.empty())
     write_all({plan.samples}, done, [&](const std::string& path) {
       powercrust::mesh::write_point_file(result.samples, path);
+    });
+  powercrust::report::ReportContent content = report_content(summary);
+  powercrust::app::add_worst_points({plan.report, plan.snapshot, plan.reference}, solid, content);
+  if (!plan.report.empty())
+    write_all({plan.report}, done, [&](const std::string& path) {
+      powercrust::report::write_html_report(result, solid, content, path);
+    });
+  if (!plan.snapshot.empty())
+    write_all({plan.snapshot}, done, [&](const std::string& path) {
+      powercrust::report::write_snapshot(result, solid, content, path);
     });
   summary.outputs = done;
   if (!plan.json.empty()) summary.outputs.push_back(plan.json);

@@ -50,6 +50,7 @@ void default_outputs(Plan& plan, const std::string& name, bool medial_axis_given
   plan.folder = "out";
   plan.solids = {"out/" + name + "_solid.ply", "out/" + name + "_solid.om"};
   if (!medial_axis_given) plan.medial_axis = "out/" + name + "_mat.ply";
+  if (plan.report.empty()) plan.report = "out/" + name + "_report.html";
 }
 
 }  // namespace
@@ -77,6 +78,9 @@ Plan make_plan(const Arguments& a) {
   plan.medial_axis = a.medial_axis;
   plan.json = a.json;
   plan.samples = a.samples;
+  plan.report = a.report.report;
+  plan.snapshot = a.report.snapshot;
+  plan.reference = a.report.reference;
   if (!a.output.empty()) {
     plan.solids = {a.output};
   } else {
@@ -89,6 +93,7 @@ Plan make_plan(const Arguments& a) {
     require_mesh_extension(path), require_folder(path, plan.folder);
   if (!plan.json.empty()) require_folder(plan.json, plan.folder);
   if (!plan.samples.empty()) require_folder(plan.samples, plan.folder);
+  powercrust::app::check_report_outputs({plan.report, plan.snapshot, plan.reference}, plan.folder);
   return plan;
 }
 

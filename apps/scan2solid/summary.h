@@ -17,6 +17,7 @@ struct CrustSummary {
   std::size_t vertices = 0, faces = 0;
   powercrust::SurfaceTopology topology;
   std::vector<std::string> removed;  // what the practical parts removed, a line each
+  std::size_t components_removed = 0, voids_filled = 0;  // stray pieces
   std::array<double, powercrust::kPhaseCount> phase_seconds{};
 };
 

@@ -66,7 +66,9 @@ void write_crust(std::ostream& out, const CrustSummary& c) {
       << ", \"faces\": " << c.faces
       << ", \"closed_2_manifold\": " << (t.closed() && t.manifold() ? "true" : "false")
       << ", \"oriented\": " << (t.oriented() ? "true" : "false") << ", \"genus\": " << t.genus()
-      << ", \"components\": " << t.components << "},\n";
+      << ", \"components\": " << t.components
+      << ", \"components_removed\": " << c.components_removed
+      << ", \"voids_filled\": " << c.voids_filled << "},\n";
 }
 
 void write_times(std::ostream& out, const RunSummary& s) {

@@ -9,6 +9,8 @@ powercrust_module_library(core
   src/power_diagram.cpp
   src/labeling.cpp
   src/small_handle_removal.cpp
+  src/thin_handle_removal.cpp
+  src/stray_pieces.cpp
   src/sharp_corners.cpp
   src/crust_extraction.cpp
   src/crust_cleanup.cpp

@@ -25,4 +25,8 @@ if(TARGET powercrust)
   add_test(NAME interrupt_write
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_write.sh $<TARGET_FILE:powercrust>)
   set_tests_properties(interrupt_write PROPERTIES TIMEOUT 600)
+  # Ctrl-C while the library runs cancels it (apps/common/interrupt.h).
+  add_test(NAME interrupt_run
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_run.sh $<TARGET_FILE:powercrust>)
+  set_tests_properties(interrupt_run PROPERTIES TIMEOUT 300)
 endif()

@@ -6,5 +6,11 @@ powercrust_add_test(core_tests
   test_practical_parts.cpp
   test_pole_thinning.cpp
   test_small_handle_removal.cpp
-  test_sharp_corners.cpp)
+  test_sharp_corners.cpp
+  test_stray_pieces.cpp
+  test_valid_solid.cpp)
 target_link_libraries(core_tests PRIVATE powercrust_test_support PowerCrust::core)
+
+# Its own executable: progress and cancellation, quick to build alone.
+powercrust_add_test(core_cancel_tests test_cancellation.cpp)
+target_link_libraries(core_cancel_tests PRIVATE PowerCrust::core)

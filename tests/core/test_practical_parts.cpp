@@ -164,15 +164,19 @@ int boundary_loops(const Crust& crust) {
   return loops;
 }
 
-TEST(Holes, SphereWithAMissingCapHasOneBoundaryLoop) {
+// A unit sphere's samples below z = cut.
+std::vector<Point> sphere_without_cap(std::size_t n, unsigned seed, double cut) {
   std::vector<Point> pts;
-  for (const Point& p : sphere().sample(8000, Density::Uniform, 8))
-    if (p.z() < 0.6) pts.push_back(p);
-  const Result closed = reconstruct(pts);
-  EXPECT_TRUE(check_surface(closed.crust.faces, closed.crust.vertices.size()).closed_oriented_manifold());
+  for (const Point& p : sphere().sample(n, Density::Uniform, seed))
+    if (p.z() < cut) pts.push_back(p);
+  return pts;
+}
+
+// With --holes: a manifold, oriented crust with exactly one boundary loop.
+Result open_at_one_loop(const std::vector<Point>& pts) {
   Options o;
   o.hole_factor = 4.0;
-  const Result open = reconstruct(pts, o);
+  Result open = reconstruct(pts, o);
   const SurfaceTopology t = check_surface(open.crust.faces, open.crust.vertices.size());
   EXPECT_TRUE(t.manifold());
   EXPECT_TRUE(t.oriented());
@@ -180,8 +184,49 @@ TEST(Holes, SphereWithAMissingCapHasOneBoundaryLoop) {
   EXPECT_EQ(boundary_loops(open.crust), 1);
   std::printf("  holes: %zu faces omitted, %zu boundary edges\n", open.stats.faces_omitted_holes,
               t.boundary_edges);
+  return open;
 }
 
+// The vertices on edges of one face only.
+std::vector<Point> boundary_vertices(const Crust& crust) {
+  std::map<std::pair<Index, Index>, int> edges;
+  for (std::size_t f = 0; f < crust.faces.size(); ++f) {
+    const Index* c = crust.faces.begin(f);
+    const std::uint32_t n = crust.faces.degree(f);
+    for (std::uint32_t k = 0; k < n; ++k)
+      ++edges[{std::min(c[k], c[(k + 1) % n]), std::max(c[k], c[(k + 1) % n])}];
+  }
+  std::vector<Point> out;
+  for (const auto& [e, count] : edges)
+    if (count == 1) out.insert(out.end(), {crust.vertices[e.first], crust.vertices[e.second]});
+  return out;
+}
+
+TEST(Holes, SphereWithAMissingCapHasOneBoundaryLoop) {
+  const auto pts = sphere_without_cap(8000, 8, 0.6);
+  const Result closed = reconstruct(pts);
+  EXPECT_TRUE(check_surface(closed.crust.faces, closed.crust.vertices.size()).closed_oriented_manifold());
+  open_at_one_loop(pts);
+}
+
+// A cap of radius 0.5 (30 degrees seen from the centre) cut from a unit
+// sphere, 20k samples. The face spanning the opening joins the sphere's one
+// inner ball with an outer ball far above, at -cos(alpha) about -0.84: a
+// hole at the default angle, and one loop along the rim.
+TEST(Holes, SphereWithACapOfRadiusHalfOpensAtTheRim) {
+  const double rim_z = std::sqrt(0.75);
+  const auto pts = sphere_without_cap(21500, 21, rim_z);
+  const Result closed = reconstruct(pts);
+  const SurfaceTopology tc = check_surface(closed.crust.faces, closed.crust.vertices.size());
+  EXPECT_TRUE(tc.closed_oriented_manifold());
+  EXPECT_EQ(tc.genus(), 0);
+  for (const Point& v : closed.crust.vertices) EXPECT_LT(std::abs(v.norm() - 1.0), 0.15);
+  // The whole opening is open: every boundary vertex lies on the rim.
+  for (const Point& p : boundary_vertices(open_at_one_loop(pts).crust)) {
+    EXPECT_NEAR(std::hypot(p.x(), p.y()), 0.5, 0.03);
+    EXPECT_NEAR(p.z(), rim_z, 0.03);
+  }
+}
 
 TEST(Simplification, RemovesMostOfTheMedialAxisAndKeepsASolid) {
   const auto pts = bumpy().sample(8000, Density::Uniform, 3);

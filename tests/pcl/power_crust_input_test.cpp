@@ -11,6 +11,8 @@
 
 #include <pcl/surface/power_crust.h>
 
+#include "powercrust/error.h"
+
 #include "pcl_test_clouds.h"
 
 namespace powercrust::pcl_test {
@@ -99,6 +101,27 @@ TEST(pcl_power_crust_input, NaNPointsOfANonDenseCloudAreSkipped) {
   }
   holey->is_dense = false;
   EXPECT_EQ(reconstruct(holey), reconstruct(cloud));
+}
+
+// A progress callback that throws Cancelled stops the run: nothing comes
+// out, getLastError() says so, and the next run (no callback) works.
+TEST(pcl_power_crust_input, ProgressCallbackCancels) {
+  pcl::PowerCrust<pcl::PointXYZ> pc;
+  pc.setInputCloud(make_cloud_ptr<pcl::PointXYZ>(sphere()));
+  std::vector<Phase> seen;
+  pc.setProgressCallback([&](Phase phase, double) {
+    seen.push_back(phase);
+    if (phase == Phase::PowerDiagram) throw Cancelled();
+  });
+  pcl::PolygonMesh mesh;
+  pc.reconstruct(mesh);
+  EXPECT_TRUE(mesh.polygons.empty());
+  EXPECT_EQ(pc.getLastError(), "cancelled");
+  EXPECT_EQ(seen.back(), Phase::PowerDiagram);
+  EXPECT_EQ(pc.getResult(), nullptr);
+  pc.setProgressCallback({});
+  pc.reconstruct(mesh);
+  EXPECT_FALSE(mesh.polygons.empty());
 }
 
 // Input that bounds no solid. Every overload must come back with nothing,

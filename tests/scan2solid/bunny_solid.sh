@@ -15,10 +15,12 @@ failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 # shellcheck source=solid_checks.sh
 source "$here/solid_checks.sh"
-for f in out/bunny_solid.ply out/bunny_solid.om out/bunny_mat.ply bunny.json; do
+for f in out/bunny_solid.ply out/bunny_solid.om out/bunny_mat.ply out/bunny_report.html bunny.json; do
   [ -s "$f" ] || fail "missing $f"
 done
 expect_solid bunny.json 0
+# The report's summary row (tests/report opens such pages in a browser).
+grep -q '\["genus","0","genus"\]' out/bunny_report.html || fail "the report does not show genus 0"
 # The 8 handles that single balls make where the scans disagree are what
 # --handles removes: without it the same run must have them.
 "$bin" --quiet --handles=0 -o plain.ply --json plain.json || true

@@ -8,5 +8,5 @@ expect_solid() {
   grep -q '"closed_2_manifold": true' <<<"$crust" || fail "crust not a closed 2-manifold"
   grep -q '"oriented": true' <<<"$crust" || fail "crust not oriented"
   grep -q "\"genus\": $2," <<<"$crust" || fail "genus is not $2"
-  grep -q '"components": 1}' <<<"$crust" || fail "not one component"
+  grep -q '"components": 1[,}]' <<<"$crust" || fail "not one component"
 }

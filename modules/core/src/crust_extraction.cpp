@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "internal/crust_extraction.h"
+#include "internal/progress_ticker.h"
 
 namespace powercrust::internal {
 
@@ -20,7 +21,9 @@ Crust extract_crust(const PowerDiagram& pd, const std::vector<PoleLabel>& labels
   std::vector<std::int32_t> vertex_of_cell(pd.cell_poles.size(), -1);
   std::vector<Index> corners;
   faces_dropped = faces_omitted = 0;
+  ProgressTicker ticker(progress, Phase::Crust, 0.01, 0.49, pd.edges.size(), kLoopStride);
   for (const auto& e : pd.edges) {
+    ticker.step();
     if (labels[e.a] == labels[e.b]) continue;
     const bool a_inner = labels[e.a] == PoleLabel::Inner;
     const std::int32_t inner = a_inner ? e.a : e.b, outer = a_inner ? e.b : e.a;
@@ -48,7 +51,9 @@ Crust extract_crust(const PowerDiagram& pd, const std::vector<PoleLabel>& labels
     crust.inner_pole.push_back(static_cast<Index>(inner));
     crust.outer_pole.push_back(static_cast<Index>(outer));
   }
-  if (progress) progress(Phase::Crust, 1.0);
+  // Not 1.0: the cleanup (crust_cleanup.cpp, called by reconstruct.cpp) is
+  // the rest of the phase and ends it.
+  if (progress) progress(Phase::Crust, 0.5);
   return crust;
 }
 

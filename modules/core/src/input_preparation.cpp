@@ -77,8 +77,9 @@ void compose(std::vector<Index>& input_to_sample, const std::vector<Index>& old_
     if (s != kNoSample) s = old_to_new[s];
 }
 
-void drop_outliers(PreparedSamples& prepared, double factor, Statistics& stats) {
-  const auto outlier = find_outlier_samples(prepared.samples, factor);
+void drop_outliers(PreparedSamples& prepared, double factor, Statistics& stats,
+                   const std::function<void(double)>& fraction) {
+  const auto outlier = find_outlier_samples(prepared.samples, factor, fraction);
   std::vector<Index> old_to_new(prepared.samples.size(), kNoSample);
   std::vector<Point> kept;
   for (std::size_t i = 0; i < prepared.samples.size(); ++i)
@@ -111,9 +112,18 @@ void denoise_samples(PreparedSamples& prepared, const Options& o, Statistics& st
   if (o.outlier_factor <= 0 && o.smoothing_neighbors == 0) return;
   report(Phase::Denoising, 0.0);
   const ThreadLimit threads(o.threads);
-  if (o.outlier_factor > 0) drop_outliers(prepared, o.outlier_factor, stats);
+  // Fractions stay inside (0, 1): CGAL reports 0 and 1 too, which would
+  // restart or end the phase's clock.
+  const double split = o.outlier_factor > 0 && o.smoothing_neighbors > 0 ? 0.3 : 1.0;
+  if (o.outlier_factor > 0)
+    drop_outliers(prepared, o.outlier_factor, stats, [&](double f) {
+      report(Phase::Denoising, std::clamp(split * f, 0.001, 0.999));
+    });
   if (o.smoothing_neighbors > 0)
-    smooth(prepared, o, stats, [&](double f) { report(Phase::Denoising, std::min(f, 0.999)); });
+    smooth(prepared, o, stats, [&](double f) {
+      const double from = o.outlier_factor > 0 ? split : 0.0;
+      report(Phase::Denoising, std::clamp(from + (1.0 - from) * f, 0.001, 0.999));
+    });
   require_solid(prepared.samples, " after denoising");
   prepared.bounds = Eigen::AlignedBox3d();
   for (const Point& p : prepared.samples) prepared.bounds.extend(p);

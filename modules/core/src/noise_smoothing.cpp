@@ -6,6 +6,7 @@
 #include <CGAL/jet_smooth_point_set.h>
 
 #include "internal/sample_denoising.h"
+#include "internal/stoppable_callback.h"
 
 namespace powercrust::internal {
 
@@ -17,14 +18,13 @@ double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned 
   std::vector<K::Point_3> points;
   points.reserve(samples.size());
   for (const Point& p : samples) points.emplace_back(p.x(), p.y(), p.z());
-  for (unsigned round = 0; round < rounds; ++round) {
-    const auto advance = [&](double f) {
-      fraction((round + f) / rounds);
-      return true;
-    };
-    CGAL::jet_smooth_point_set<CGAL::Parallel_if_available_tag>(points, neighbors,
-                                                      CGAL::parameters::callback(advance));
-  }
+  StoppableCallback callback(fraction);
+  for (unsigned round = 0; round < rounds && !callback.stopped(); ++round)
+    CGAL::jet_smooth_point_set<CGAL::Parallel_if_available_tag>(
+        points, neighbors,
+        CGAL::parameters::callback(callback.span(double(round) / rounds,
+                                                 double(round + 1) / rounds)));
+  callback.rethrow_if_stopped();
   double shift = 0;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const Point moved(points[i].x(), points[i].y(), points[i].z());

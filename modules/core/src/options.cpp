@@ -40,6 +40,9 @@ void validate(const Options& o) {
                 std::to_string(o.smoothing_neighbors));
   if (o.smoothing_neighbors != 0 && (o.smoothing_rounds < 1 || o.smoothing_rounds > 20))
     throw Error("smoothing rounds must be 1 to 20, got " + std::to_string(o.smoothing_rounds));
+  if (!(o.min_component_volume >= 0.0 && o.min_component_volume < 1.0))
+    throw Error("min_component_volume must be in [0, 1), got " +
+                std::to_string(o.min_component_volume));
   if (!(o.weld_tolerance >= 0.0 && o.weld_tolerance <= 1e-3))
     throw Error("weld_tolerance must be in [0, 1e-3], got " + std::to_string(o.weld_tolerance));
 }

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "internal/pole_thinning.h"
+#include "internal/progress_ticker.h"
 
 namespace powercrust::internal {
 namespace {
@@ -131,12 +132,20 @@ struct ThinningTest {
 
 // Per pole: itself if kept, else the kept pole that stands in for it.
 std::vector<std::int32_t> find_containers(const PoleSet& poles, const std::vector<Point>& samples,
-                                          double factor) {
+                                          double factor, const ProgressCallback& progress) {
   const std::size_t n = poles.size();
   std::vector<std::int32_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::int32_t a, std::int32_t b) { return poles.radii[a] > poles.radii[b]; });
+  // The sort of millions of poles is one call of about a second: the
+  // comparisons report too (a throw leaves `order` unspecified, and it is
+  // discarded; the sorted order itself does not depend on the reports).
+  ProgressTicker sorting(progress, Phase::Poles, 0.91, 0.91, 1, std::size_t(1) << 22);
+  std::stable_sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
+    sorting.step();
+    return poles.radii[a] > poles.radii[b];
+  });
+  if (progress) progress(Phase::Poles, 0.92);
+  ProgressTicker ticker(progress, Phase::Poles, 0.92, 0.98, n, kLoopStride);
   const ThinningTest test{poles, samples, factor};
   KeptBallGrid grid(n);
   std::vector<std::int32_t> container(n, -1);  // -1: not processed yet
@@ -155,6 +164,7 @@ std::vector<std::int32_t> find_containers(const PoleSet& poles, const std::vecto
     return std::int32_t{-1};
   };
   for (std::int32_t p : order) {
+    ticker.step();
     const double r = poles.radii[p];
     if (!(r > 0) || !std::isfinite(r)) {
       container[p] = p;  // kept, and never a container
@@ -173,9 +183,9 @@ std::vector<std::int32_t> find_containers(const PoleSet& poles, const std::vecto
 }  // namespace
 
 std::size_t thin_contained_poles(PoleSet& poles, const std::vector<Point>& samples,
-                                 double factor) {
+                                 double factor, const ProgressCallback& progress) {
   if (factor <= 0 || poles.size() == 0) return 0;
-  const std::vector<std::int32_t> container = find_containers(poles, samples, factor);
+  const std::vector<std::int32_t> container = find_containers(poles, samples, factor, progress);
   std::vector<std::int32_t> new_index(poles.size(), kNoPole);
   std::size_t kept = 0;
   for (std::size_t p = 0; p < poles.size(); ++p)
@@ -197,6 +207,7 @@ std::size_t thin_contained_poles(PoleSet& poles, const std::vector<Point>& sampl
       if (p != kNoPole) p = new_index[container[p]];
     if (sp[0] == sp[1]) sp[1] = kNoPole;  // both poles in one ball: keep one
   }
+  if (progress) progress(Phase::Poles, 0.99);
   index_pole_samples(poles);
   return dropped;
 }

@@ -9,10 +9,13 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_3.h>
 #include <CGAL/Robust_weighted_circumcenter_filtered_traits_3.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/spatial_sort.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include "internal/power_diagram.h"
+#include "internal/progress_ticker.h"
 
 namespace powercrust::internal {
 namespace {
@@ -83,27 +86,65 @@ void report(const ProgressCallback& progress, double fraction) {
   if (progress) progress(Phase::PowerDiagram, fraction);
 }
 
-Regular triangulate(const std::vector<Point>& centers, const std::vector<double>& radii) {
-  std::vector<std::pair<Weighted_point, std::int32_t>> input;
-  input.reserve(centers.size());
+// Index -> the bare point of a weighted point, for the spatial sort (a
+// readable property map, as CGAL's own Index_to_Bare_point).
+struct BarePointMap {
+  using key_type = std::size_t;
+  using value_type = K::Point_3;
+  using reference = const K::Point_3&;
+  using category = boost::readable_property_map_tag;
+  const std::vector<Weighted_point>* points;
+  friend reference get(const BarePointMap& map, key_type i) { return (*map.points)[i].point(); }
+};
+
+// What CGAL's range insertion with info does (Regular_triangulation_3::
+// insert_with_info, sequential): the same spatial sort of the indices by
+// bare point, then locate and insert each ball with the last cell as hint.
+// Written out so that progress is reported (and a cancel can stop it)
+// between insertions; the order, and so the triangulation, stays CGAL's.
+Regular triangulate(const std::vector<Point>& centers, const std::vector<double>& radii,
+                    const ProgressCallback& progress) {
+  std::vector<Weighted_point> points;
+  points.reserve(centers.size());
   for (std::size_t i = 0; i < centers.size(); ++i)
-    input.emplace_back(Weighted_point(K::Point_3(centers[i].x(), centers[i].y(), centers[i].z()),
-                                      radii[i] * radii[i]),
-                       static_cast<std::int32_t>(i));
+    points.emplace_back(K::Point_3(centers[i].x(), centers[i].y(), centers[i].z()),
+                        radii[i] * radii[i]);
+  std::vector<std::size_t> order(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  using SortTraits = CGAL::Spatial_sort_traits_adapter_3<K, BarePointMap>;
+  CGAL::spatial_sort<CGAL::Sequential_tag>(order.begin(), order.end(),
+                                           SortTraits(BarePointMap{&points}, K()));
+
   Regular rt;
-  rt.insert(input.begin(), input.end());
+  ProgressTicker ticker(progress, Phase::PowerDiagram, 0.02, 0.7, order.size(), kInsertStride);
+  Regular::Cell_handle hint;
+  for (const std::size_t i : order) {
+    Regular::Locate_type lt;
+    int li, lj;
+    const Regular::Cell_handle c = rt.locate(points[i], lt, li, lj, hint);
+    const Regular::Vertex_handle v = rt.insert(points[i], lt, c, li, lj);
+    if (v != Regular::Vertex_handle()) {
+      v->info() = static_cast<std::int32_t>(i);
+      hint = v->cell();
+    } else {
+      hint = c;
+    }
+    ticker.step();
+  }
   return rt;
 }
 
 // Cells get consecutive indices (infinite ones too, so that every neighbour
 // has an index); a 3D triangulation is required for cells to exist.
-void copy_cells(Regular& rt, PowerDiagram& pd) {
+void copy_cells(Regular& rt, PowerDiagram& pd, const ProgressCallback& progress) {
   std::int32_t index = 0;
   for (auto c : rt.all_cell_handles()) c->info() = index++;
   pd.cell_poles.resize(index);
   pd.cell_neighbors.resize(index);
   pd.power_vertices.assign(index, Point::Constant(std::numeric_limits<double>::quiet_NaN()));
+  ProgressTicker ticker(progress, Phase::PowerDiagram, 0.7, 0.9, std::size_t(index), kLoopStride);
   for (auto c : rt.all_cell_handles()) {
+    ticker.step();
     const std::int32_t i = c->info();
     bool finite = true;
     for (int k = 0; k < 4; ++k) {
@@ -126,9 +167,12 @@ int edge_slot(int i, int j) {
 // Each finite edge once, with a cell containing it: walking around an edge
 // marks it done in every cell it passes, so every edge is walked once
 // (CGAL's own edge iterator costs as much as the triangulation's copy).
-void collect_edges(PowerDiagram& pd) {
+void collect_edges(PowerDiagram& pd, const ProgressCallback& progress) {
+  ProgressTicker ticker(progress, Phase::PowerDiagram, 0.9, 0.99, pd.cell_poles.size(),
+                        kLoopStride);
   std::vector<std::uint8_t> done(pd.cell_poles.size(), 0);
-  for (std::size_t c = 0; c < pd.cell_poles.size(); ++c)
+  for (std::size_t c = 0; c < pd.cell_poles.size(); ++c) {
+    ticker.step();
     for (int i = 0; i < 4; ++i)
       for (int j = i + 1; j < 4; ++j) {
         const std::int32_t a = pd.cell_poles[c][i], b = pd.cell_poles[c][j];
@@ -139,6 +183,7 @@ void collect_edges(PowerDiagram& pd) {
           done[cell] |= std::uint8_t(1u << edge_slot(detail::local_index(v, a), detail::local_index(v, b)));
         });
       }
+  }
 }
 
 void mark_hull(PowerDiagram& pd) {
@@ -155,15 +200,15 @@ PowerDiagram compute_power_diagram(const std::vector<Point>& centers,
                                    const std::vector<double>& radii,
                                    const ProgressCallback& progress) {
   report(progress, 0.0);
-  Regular rt = triangulate(centers, radii);
+  Regular rt = triangulate(centers, radii, progress);
   report(progress, 0.7);
   PowerDiagram pd;
   pd.hidden.assign(centers.size(), 1);
   pd.on_hull.assign(centers.size(), 0);
   for (auto v : rt.finite_vertex_handles()) pd.hidden[v->info()] = 0;
   if (rt.dimension() == 3) {
-    copy_cells(rt, pd);
-    collect_edges(pd);
+    copy_cells(rt, pd, progress);
+    collect_edges(pd, progress);
     mark_hull(pd);
   } else {
     // Poles all on one plane: no cell has volume, every pole is on the hull.

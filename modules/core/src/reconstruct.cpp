@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The pipeline of §5, one step per file:
 //   input_preparation (+ outlier_removal, noise_smoothing) -> delaunay_poles (+ pole_thinning) -> power_diagram
-//   -> labeling (+ small_handle_removal)
+//   -> labeling (+ small_handle_removal, thin_handle_removal, stray_pieces)
 //   -> [sharp_corners, offset_surface, medial_axis_simplification: a new power diagram]
 //   -> crust_extraction (+ intentional_holes, crust_cleanup) -> power_shape
 #include <algorithm>
@@ -18,6 +18,8 @@
 #include "internal/power_shape.h"
 #include "internal/prepared_samples.h"
 #include "internal/small_handle_removal.h"
+#include "internal/stray_pieces.h"
+#include "internal/thin_handle_removal.h"
 #include "powercrust/error.h"
 #include "powercrust/reconstruct.h"
 
@@ -129,12 +131,18 @@ internal::FaceFilter hole_filter(const internal::PoleSet& poles, const FinalBall
 // precision, far above double rounding.
 constexpr double kTouchingGap = 0.01;
 
-void clean_crust(double tolerance, Result& r) {
+// The second half of Phase::Crust (extract_crust reports 0 to 0.5), with a
+// report between steps so that a cancel is seen.
+void clean_crust(double tolerance, Result& r, const ProgressCallback& report) {
   internal::CleanupCounts counts;
   internal::weld_short_edges(r.crust, tolerance, counts);
+  report(Phase::Crust, 0.7);
   internal::dissolve_two_face_vertices(r.crust, counts);
+  report(Phase::Crust, 0.8);
   internal::split_non_manifold_vertices(r.crust, counts);
+  report(Phase::Crust, 0.9);
   internal::separate_touching_vertices(r.crust, kTouchingGap * tolerance, counts);
+  report(Phase::Crust, 1.0);
   r.stats.crust_vertices_separated = counts.vertices_separated;
   r.stats.crust_vertices_welded = counts.vertices_welded + counts.vertices_dissolved;
   r.stats.degenerate_faces_dropped += counts.faces_dropped;
@@ -156,18 +164,51 @@ void count_outputs(Result& r) {
   r.stats.power_shape_edges = r.power_shape.edges.size();
 }
 
+// The poles the handle passes relabeled, as repairs and counts: outer ->
+// inner fills a tunnel, inner -> outer cuts a bridge. Counted by net change,
+// since a later pass may undo a flip of an earlier one.
+void record_handle_repairs(const std::vector<PoleLabel>& before,
+                           const std::vector<PoleLabel>& after, Result& r) {
+  for (std::size_t p = 0; p < before.size(); ++p) {
+    if (before[p] == after[p]) continue;
+    const bool tunnel = after[p] == PoleLabel::Inner;
+    r.repairs.push_back({tunnel ? Repair::Kind::TunnelFilled : Repair::Kind::BridgeCut,
+                         static_cast<Index>(p)});
+    ++(tunnel ? r.stats.tunnels_filled : r.stats.bridges_cut);
+  }
+}
+
+void remove_first_handles(const internal::PoleSet& poles, const internal::PowerDiagram& diagram,
+                          const Options& o, std::vector<PoleLabel>& labels, Result& r,
+                          const ProgressCallback& report) {
+  const std::vector<PoleLabel> before = labels;
+  internal::remove_small_handles(poles, diagram, o.handle_factor, labels);
+  report(Phase::Labeling, 0.6);
+  internal::remove_thin_handles(poles, diagram, o.handle_factor, labels, report);
+  record_handle_repairs(before, labels, r);
+}
+
+void remove_pieces(const internal::PoleSet& poles, const internal::PowerDiagram& diagram,
+                   const Point& reference, const Options& o, std::vector<PoleLabel>& labels,
+                   Result& r, const ProgressCallback& report) {
+  const auto pieces =
+      internal::remove_stray_pieces(poles, diagram, reference, o, labels, r.repairs, report);
+  r.stats.components_removed = pieces.components_removed;
+  r.stats.voids_filled = pieces.voids_filled;
+}
+
 // The sharp-corner pass can join two sheets of a thin part through the ball
 // it drops (measured: one bridge in the bunny scans); the new diagram's
 // small handles go as the first diagram's did.
 void remove_new_handles(const internal::PoleSet& poles, const internal::PowerDiagram& diagram,
                         const Options& o, FinalBalls& balls, std::vector<PoleLabel>& labels,
-                        Statistics& st) {
-  const auto handles = internal::remove_small_handles(poles, balls.ball_pole, balls.radii,
-                                                      diagram, o.handle_factor, balls.labels);
-  st.tunnels_filled += handles.tunnels_filled;
-  st.bridges_cut += handles.bridges_cut;
+                        Result& r) {
+  const std::vector<PoleLabel> before = labels;
+  internal::remove_small_handles(poles, balls.ball_pole, balls.radii, diagram, o.handle_factor,
+                                 balls.labels);
   for (std::size_t b = 0; b < balls.ball_pole.size(); ++b)
     labels[balls.ball_pole[b]] = balls.labels[b];
+  record_handle_repairs(before, labels, r);
 }
 
 FinalBalls all_balls(const internal::PoleSet& poles, const std::vector<PoleLabel>& labels) {
@@ -198,18 +239,27 @@ Result reconstruct(const std::vector<Point>& points, const Options& options,
   r.stats.delaunay_cells = poles.delaunay_cells;
   internal::PowerDiagram diagram =
       internal::compute_power_diagram(poles.centers, poles.radii, report);
-  auto labels = internal::label_poles(prepared.samples, poles, diagram, options, report);
-  const auto handles = internal::remove_small_handles(poles, diagram, options.handle_factor, labels);
-  r.stats.tunnels_filled = handles.tunnels_filled;
-  r.stats.bridges_cut = handles.bridges_cut;
+  // The labeling phase takes in the repairs of the labels (handles, stray
+  // pieces): Fig. 8 reports up to 0.5 of it, the phase ends after them.
+  const ProgressCallback fig8 = [&report](Phase phase, double fraction) {
+    report(phase, 0.5 * fraction);
+  };
+  auto labels = internal::label_poles(prepared.samples, poles, diagram, options, fig8);
+  remove_first_handles(poles, diagram, options, labels, r, report);
+  remove_pieces(poles, diagram, prepared.bounds.center(), options, labels, r, report);
+  report(Phase::Labeling, 1.0);
 
   FinalBalls balls = all_balls(poles, labels);
   if (refines(options)) {
     report(Phase::Refinement, 0.0);
     balls = refine_balls(poles, prepared.samples, diagram, labels, options, r.stats);
-    diagram = internal::compute_power_diagram(balls.centers, balls.radii, {});
+    // Its reports inside Refinement (never 0 or 1, which time the phase),
+    // so that a cancel stops this diagram too.
+    diagram = internal::compute_power_diagram(
+        balls.centers, balls.radii,
+        [&](Phase, double f) { report(Phase::Refinement, 0.1 + 0.8 * f); });
     if (r.stats.poles_same_side > 0)
-      remove_new_handles(poles, diagram, options, balls, labels, r.stats);
+      remove_new_handles(poles, diagram, options, balls, labels, r);
     report(Phase::Refinement, 1.0);
   }
   r.stats.power_cells = diagram.finite_cells;
@@ -222,7 +272,7 @@ Result reconstruct(const std::vector<Point>& points, const Options& options,
   r.crust = internal::extract_crust(diagram, balls.labels, hole_filter(poles, balls, options),
                                     r.stats.degenerate_faces_dropped, r.stats.faces_omitted_holes,
                                     report);
-  clean_crust(options.weld_tolerance * prepared.bounds.diagonal().norm(), r);
+  clean_crust(options.weld_tolerance * prepared.bounds.diagonal().norm(), r, report);
   r.power_shape = internal::extract_power_shape(diagram, balls.labels, report);
   map_balls_to_poles(balls, r);
   r.samples = std::move(prepared.samples);

@@ -14,36 +14,12 @@
 #include <algorithm>
 
 #include "internal/intentional_holes.h"
+#include "internal/power_diagram_stars.h"
 #include "internal/small_handle_removal.h"
 #include "internal/union_find.h"
 
 namespace powercrust::internal {
 namespace {
-
-// Cells per pole (CSR). The infinite vertex is vertex n, so the search can
-// go round the outside of the solid like any outer pole.
-struct Stars {
-  std::vector<std::size_t> offsets;
-  std::vector<std::int32_t> cells;
-};
-
-std::int32_t vertex_id(std::int32_t v, std::int32_t infinite) {
-  return v == kInfinite ? infinite : v;
-}
-
-Stars build_stars(const PowerDiagram& pd, std::int32_t infinite) {
-  Stars s;
-  s.offsets.assign(static_cast<std::size_t>(infinite) + 2, 0);
-  for (const auto& c : pd.cell_poles)
-    for (std::int32_t v : c) ++s.offsets[vertex_id(v, infinite) + 1];
-  for (std::size_t i = 1; i < s.offsets.size(); ++i) s.offsets[i] += s.offsets[i - 1];
-  s.cells.resize(s.offsets.back());
-  std::vector<std::size_t> fill(s.offsets.begin(), s.offsets.end() - 1);
-  for (std::size_t c = 0; c < pd.cell_poles.size(); ++c)
-    for (std::int32_t v : pd.cell_poles[c])
-      s.cells[fill[vertex_id(v, infinite)]++] = static_cast<std::int32_t>(c);
-  return s;
-}
 
 // The link of one pole split into connected parts of one label each.
 struct Link {
@@ -96,7 +72,7 @@ class HandleRemover {
 
   template <class Visit>
   void for_cells(std::int32_t v, Visit&& visit) const {
-    for (std::size_t k = stars_.offsets[v]; k < stars_.offsets[v + 1]; ++k) visit(stars_.cells[k]);
+    stars_.for_cells(v, visit);
   }
 
   Link link_of(std::int32_t p) const {

@@ -12,4 +12,13 @@ class Error : public std::runtime_error {
   explicit Error(const std::string& message) : std::runtime_error(message) {}
 };
 
+// The run was asked to stop: a progress callback threw it. The library
+// reports progress often enough (at least every 0.5 s of work) that a
+// front end's Ctrl-C ends a run promptly; nothing is leaked, no result is
+// returned.
+class Cancelled : public Error {
+ public:
+  Cancelled() : Error("cancelled") {}
+};
+
 }  // namespace powercrust

@@ -74,9 +74,15 @@ struct Options {
   // crust then has boundary where the data has big holes. On a well-sampled
   // surface inner and outer balls meet almost tangentially (Lemma 3:
   // -cos(alpha) near -1; measured: 99.9% of faces below -0.99 on a sphere),
-  // across a hole at a wide angle (about -0.53 over a sphere's missing cap).
+  // across a hole at the angle the surface turns through over the opening:
+  // -0.84 over a unit sphere's missing cap of radius 0.5, -0.53 at radius
+  // 0.8. At -0.9 no face of the 8 clean 20k test shapes (smooth, uniform
+  // and 10:1) is omitted, and both caps open along the rim in one loop; an
+  // opening whose surface turns by less (cap radius 0.3: -0.95) cannot be
+  // told from curvature by the angle and is closed. Sharp edges meet at
+  // wide angles too: on a cube, --holes opens the edges (at -0.8 as well).
   double hole_factor = 0.0;
-  double hole_intersection_cos = -0.8;
+  double hole_intersection_cos = -0.9;
 
   // §7.2 offset surface: every inner polar ball grows by offset and every
   // outer one shrinks by it (negative = inward), balls with radius <= 0 are
@@ -93,18 +99,32 @@ struct Options {
   double simplify_epsilon = 0.0;
   double simplify_delta = 0.0;
 
-  // Small handles: when > 0, after labeling, a pole whose relabeling
-  // removes exactly one handle of the solid is relabeled: an outer ball
-  // plugging a tunnel one ball wide through the inner cells, or an inner ball
-  // bridging two parts of the solid that also meet elsewhere. Only balls of
-  // radius at most handle_factor times the local sample spacing (the largest
-  // nearest-neighbour distance of the samples on the ball) are relabeled, so
-  // handles of the shape itself, spanned by balls far larger than the
-  // spacing, stay; a tunnel that narrow cannot be resolved by the samples.
-  // Not in the paper (0 = off, the paper as written). Measured: the bunny
-  // scans had 8 such handles (balls of 0.78-0.94 x the spacing), a 20k cube
-  // sample one; tori keep their genus at any factor.
+  // Spurious handles (not in the paper; 0 = off, the paper as written).
+  // After labeling, every handle of the solid whose thinnest cut is below
+  // handle_factor times the local sample spacing (the largest
+  // nearest-neighbour distance of the samples on a ball) is removed, by
+  // relabeling the balls of that cut: a bridge (inner balls joining two
+  // parts of the solid that also meet elsewhere) is cut, a tunnel (outer
+  // balls through the solid) filled. Two passes: one ball at a time where
+  // that removes exactly one handle; then, for handles of any length, the
+  // inner and then the outer cells are grown largest ball first, and a cell
+  // smaller than the limit that would close a loop is left out
+  // (persistence of the union of balls filtered by size). Handles of the
+  // shape, spanned by balls far larger than the spacing, stay: a torus
+  // keeps its genus up to its tube's size (measured: 5.5 spacings at 4k
+  // samples). Measured: the bunny scans had 8 one-ball handles; the Berger
+  // scans daratech and dc went from genus 53 and 54 to 25 and 43.
   double handle_factor = 2.0;
+
+  // Stray pieces (not in the paper), after labeling and small handles: a
+  // connected piece of the solid (inner cells joined by power-diagram faces)
+  // whose volume is below min_component_volume times the largest piece's
+  // has its poles relabeled outer (floaters from outliers, bubbles of
+  // noise); a void (outer cells the solid encloses, reaching neither the
+  // box nor the hull) has its poles relabeled inner, unless keep_voids. The
+  // result stays a power crust. 0 = keep every piece. Range [0, 1).
+  double min_component_volume = 1e-3;
+  bool keep_voids = false;
 
   // Crust vertices closer than this (relative to the samples' bounding-box
   // diagonal) along a crust edge become one vertex. Where many polar balls

@@ -50,6 +50,19 @@ struct PowerShape {
   std::vector<std::array<Index, 2>> edges;
 };
 
+// A pole whose label a practical step changed after the labeling of Fig. 8,
+// so that front ends can show where the solid was repaired.
+struct Repair {
+  enum class Kind : std::uint8_t {
+    TunnelFilled,      // outer pole made inner (Options::handle_factor)
+    BridgeCut,         // inner pole made outer (Options::handle_factor)
+    ComponentRemoved,  // inner pole of a piece below Options::min_component_volume
+    VoidFilled,        // outer pole of an enclosed void (Options::keep_voids)
+  };
+  Kind kind;
+  Index pole;
+};
+
 struct Statistics {
   std::size_t input_points = 0;
   std::size_t samples = 0;             // after merging duplicates
@@ -69,6 +82,8 @@ struct Statistics {
   std::size_t poles_thinned = 0;           // inside a larger pole (Options::pole_thinning)
   std::size_t tunnels_filled = 0;          // outer poles relabeled (Options::handle_factor)
   std::size_t bridges_cut = 0;             // inner poles relabeled (Options::handle_factor)
+  std::size_t components_removed = 0;      // pieces below Options::min_component_volume
+  std::size_t voids_filled = 0;            // enclosed outer pieces (Options::keep_voids)
   std::size_t faces_omitted_holes = 0;     // §7.1
   std::size_t balls_dropped_offset = 0;    // §7.2 radius <= 0
   std::size_t poles_unstable = 0;          // §7.3 epsilon
@@ -105,6 +120,9 @@ struct Result {
   // pole_samples[pole_sample_offsets[p] .. pole_sample_offsets[p + 1]).
   std::vector<Index> pole_sample_offsets;
   std::vector<Index> pole_samples;
+
+  // Every pole relabeled after the labeling, in the order it happened.
+  std::vector<Repair> repairs;
 
   Crust crust;
   PowerShape power_shape;

@@ -25,6 +25,7 @@
 
 #include "powercrust/mesh/poly_mesh.h"
 #include "powercrust/options.h"
+#include "powercrust/progress.h"
 #include "powercrust/result.h"
 
 namespace powercrust {
@@ -89,8 +90,19 @@ class PowerCrust : public pcl::SurfaceReconstruction<PointInT> {
   double getSimplificationDelta() const { return options_.simplify_delta; }
   void setHandleFactor(double factor) { options_.handle_factor = factor; }
   double getHandleFactor() const { return options_.handle_factor; }
+  void setMinComponentVolume(double fraction_of_largest) {
+    options_.min_component_volume = fraction_of_largest;
+  }
+  double getMinComponentVolume() const { return options_.min_component_volume; }
+  void setKeepVoids(bool keep) { options_.keep_voids = keep; }
+  bool getKeepVoids() const { return options_.keep_voids; }
   void setNumberOfThreads(unsigned threads) { options_.threads = threads; }
   unsigned getNumberOfThreads() const { return options_.threads; }
+  // Called as the library advances (powercrust/progress.h). To cancel a run
+  // (a GUI's Stop button, Ctrl-C), throw powercrust::Cancelled from it: the
+  // run ends at the library's next report, reconstruct() gives an empty
+  // output and getLastError() is "cancelled".
+  void setProgressCallback(ProgressCallback callback) { progress_ = std::move(callback); }
 
   // Guards against a missing input cloud (PCL's base dereferences it).
   void reconstruct(pcl::PolygonMesh& output) override;
@@ -122,6 +134,7 @@ class PowerCrust : public pcl::SurfaceReconstruction<PointInT> {
   void fail(const std::string& message);
 
   Options options_;
+  ProgressCallback progress_;
   std::shared_ptr<const Result> result_;
   std::string last_error_;
 };

@@ -60,7 +60,8 @@ bool PowerCrust<PointInT>::run() {
   result_.reset();
   last_error_.clear();
   try {
-    result_ = std::make_shared<const Result>(powercrust::reconstruct(samples(), options_));
+    result_ =
+        std::make_shared<const Result>(powercrust::reconstruct(samples(), options_, progress_));
     return true;
   } catch (const std::exception& e) {
     fail(e.what());

@@ -1,0 +1,15 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Pieces of JSON text for the page's data block. The block sits inside a
+// <script> element, so '<' is escaped too: no text can close the element.
+#include <string>
+
+namespace powercrust::report::internal {
+
+// A JSON string literal, quotes included.
+std::string json_string(const std::string& text);
+
+// A JSON number; NaN and infinities (which JSON lacks) as null.
+std::string json_number(double value);
+
+}  // namespace powercrust::report::internal

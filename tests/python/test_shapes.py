@@ -1,0 +1,87 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Closed solids of the right genus from numpy arrays of any float layout."""
+import numpy as np
+import pytest
+
+import powercrust
+
+
+def test_sphere_is_a_closed_genus_0_solid(sphere_points):
+    r = powercrust.reconstruct(sphere_points)
+    assert r.is_closed and r.is_oriented
+    assert (r.genus, r.components) == (0, 1)
+    # Every crust vertex lies near the unit sphere.
+    radius = np.linalg.norm(r.vertices, axis=1)
+    assert np.all(np.abs(radius - 1) < 0.05)
+
+
+def test_torus_has_genus_1(torus_points):
+    r = powercrust.reconstruct(torus_points)
+    assert r.is_closed and r.is_oriented
+    assert (r.genus, r.components) == (1, 1)
+
+
+def test_arrays_are_consistent(sphere_points):
+    r = powercrust.reconstruct(sphere_points)
+    m, f = len(r.vertices), len(r.face_offsets) - 1
+    assert r.vertices.shape == (m, 3) and r.vertices.dtype == np.float64
+    assert f == r.stats["crust_faces"] and m == r.stats["crust_vertices"]
+    assert r.face_offsets[0] == 0 and r.face_offsets[-1] == len(r.face_indices)
+    assert r.face_indices.max() < m
+    t = r.triangles()
+    assert t.shape == (len(r.face_indices) - 2 * f, 3)
+    for name in ("inner_pole", "outer_pole", "inner_radius", "outer_radius"):
+        assert getattr(r, name).shape == (f,)
+    assert np.array_equal(r.inner_radius, r.poles.radii[r.inner_pole])
+    assert np.all(r.poles.labels[r.inner_pole] == 1) and np.all(r.poles.labels[r.outer_pole] == 2)
+    assert r.thickness.shape == (m,) and r.lfs.shape == (m,)
+    assert np.all(r.lfs <= r.thickness + 1e-12)  # the nearest pole of any label is nearer
+    ma = r.medial_axis
+    assert ma.vertices.shape == (len(ma.radii), 3)
+    assert np.all(r.poles.labels[ma.poles] == 1)
+    assert r.phase_seconds["delaunay"] > 0
+
+
+def test_arrays_own_their_memory(sphere_points):
+    r = powercrust.reconstruct(sphere_points)
+    v, faces = r.vertices, r.face_indices
+    expected = v.copy()
+    del r
+    import gc
+    gc.collect()
+    assert v.flags.owndata and faces.flags.owndata
+    assert not v.flags.writeable
+    assert np.array_equal(v, expected)
+
+
+@pytest.mark.parametrize("layout", ["float32", "fortran", "strided", "list"])
+def test_any_float_layout_gives_the_same_solid(sphere_points, layout):
+    p32 = sphere_points.astype(np.float32)
+    reference = powercrust.reconstruct(p32.astype(np.float64))
+    if layout == "float32":
+        given = p32
+    elif layout == "fortran":
+        given = np.asfortranarray(p32.astype(np.float64))
+    elif layout == "strided":
+        wide = np.zeros((len(p32), 6))
+        wide[:, ::2] = p32
+        given = wide[:, ::2]
+    else:
+        given = p32.astype(np.float64).tolist()
+    r = powercrust.reconstruct(given)
+    assert np.array_equal(r.vertices, reference.vertices)
+    assert np.array_equal(r.face_indices, reference.face_indices)
+
+
+def test_keywords_reach_the_options(torus_points):
+    plain = powercrust.reconstruct(torus_points)
+    inward = powercrust.reconstruct(torus_points, offset=-0.05)
+    # An inward offset surface is a thinner torus: nearer the core circle.
+    core = lambda v: np.abs(np.hypot(np.hypot(v[:, 0], v[:, 1]) - 1, v[:, 2]))
+    assert core(inward.vertices).mean() < core(plain.vertices).mean() - 0.03
+    assert inward.genus == 1
+    no_handles = powercrust.reconstruct(torus_points, handles=False)
+    assert no_handles.stats["tunnels_filled"] == 0 and no_handles.stats["bridges_cut"] == 0
+    noisy = powercrust.reconstruct(torus_points, noise=True, threads=1)
+    assert 0.99 * len(torus_points) < noisy.stats["samples_smoothed"] <= len(torus_points)
+    assert noisy.genus == 1
