@@ -5,6 +5,7 @@
 #include <unordered_set>
 
 #include "internal/crust_cleanup.h"
+#include "internal/progress_ticker.h"
 #include "internal/union_find.h"
 
 namespace powercrust::internal {
@@ -213,12 +214,14 @@ Cell cell_of(const Point& p, double side) {
 // Vertices with another vertex at most gap away. Vertices sorted by cube
 // of side gap; each looks in the 27 cubes around its own. (A sweep along
 // one axis would be quadratic on a flat face perpendicular to it.)
-std::vector<std::uint8_t> vertices_near_others(const std::vector<Point>& vertices, double gap) {
+std::vector<std::uint8_t> vertices_near_others(const std::vector<Point>& vertices, double gap,
+                                               ProgressTicker& ticker) {
   std::vector<std::pair<Cell, Index>> sorted(vertices.size());
   for (Index v = 0; v < vertices.size(); ++v) sorted[v] = {cell_of(vertices[v], gap), v};
   std::sort(sorted.begin(), sorted.end());
   std::vector<std::uint8_t> near(vertices.size(), 0);
-  for (const auto& [cell, v] : sorted)
+  for (const auto& [cell, v] : sorted) {
+    ticker.step();
     for (int d = 0; d < 27; ++d) {
       const Cell other{cell[0] + d % 3 - 1, cell[1] + d / 3 % 3 - 1, cell[2] + d / 9 - 1};
       auto it = std::lower_bound(sorted.begin(), sorted.end(), std::make_pair(other, Index{0}));
@@ -226,14 +229,17 @@ std::vector<std::uint8_t> vertices_near_others(const std::vector<Point>& vertice
         if (it->second != v && (vertices[it->second] - vertices[v]).squaredNorm() <= gap * gap)
           near[v] = 1;
     }
+  }
   return near;
 }
 
 }  // namespace
 
-void separate_touching_vertices(Crust& crust, double gap, CleanupCounts& counts) {
+void separate_touching_vertices(Crust& crust, double gap, CleanupCounts& counts,
+                                const ProgressCallback& progress) {
   if (!(gap > 0)) return;
-  const std::vector<std::uint8_t> near = vertices_near_others(crust.vertices, gap);
+  ProgressTicker ticker(progress, Phase::Crust, 0.9, 0.99, crust.vertices.size(), kLoopStride);
+  const std::vector<std::uint8_t> near = vertices_near_others(crust.vertices, gap, ticker);
   std::vector<Point> neighbour_sum(crust.vertices.size(), Point::Zero());
   std::vector<std::uint32_t> neighbours(crust.vertices.size(), 0);
   for (std::size_t f = 0; f < crust.faces.size(); ++f) {
@@ -270,9 +276,11 @@ std::uint64_t edge_key(Index a, Index b) {
 }
 
 std::vector<TwoCorners> two_corner_vertices(const Crust& crust,
-                                            std::unordered_set<std::uint64_t>& edges) {
+                                            std::unordered_set<std::uint64_t>& edges,
+                                            ProgressTicker& ticker) {
   std::vector<TwoCorners> tc(crust.vertices.size());
   for (std::uint32_t f = 0; f < crust.faces.size(); ++f) {
+    ticker.step();
     const Index* c = crust.faces.begin(f);
     const std::uint32_t n = crust.faces.degree(f);
     for (std::uint32_t k = 0; k < n; ++k) {
@@ -291,9 +299,11 @@ std::vector<TwoCorners> two_corner_vertices(const Crust& crust,
 
 }  // namespace
 
-void dissolve_two_face_vertices(Crust& crust, CleanupCounts& counts) {
+void dissolve_two_face_vertices(Crust& crust, CleanupCounts& counts,
+                                const ProgressCallback& progress) {
+  ProgressTicker ticker(progress, Phase::Crust, 0.7, 0.79, crust.faces.size(), kLoopStride);
   std::unordered_set<std::uint64_t> edges;
-  const std::vector<TwoCorners> tc = two_corner_vertices(crust, edges);
+  const std::vector<TwoCorners> tc = two_corner_vertices(crust, edges, ticker);
   std::vector<std::uint32_t> degree(crust.faces.size());
   for (std::uint32_t f = 0; f < crust.faces.size(); ++f) degree[f] = crust.faces.degree(f);
   std::vector<std::uint8_t> dissolve(crust.vertices.size(), 0);

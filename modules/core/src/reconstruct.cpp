@@ -137,11 +137,11 @@ void clean_crust(double tolerance, Result& r, const ProgressCallback& report) {
   internal::CleanupCounts counts;
   internal::weld_short_edges(r.crust, tolerance, counts);
   report(Phase::Crust, 0.7);
-  internal::dissolve_two_face_vertices(r.crust, counts);
+  internal::dissolve_two_face_vertices(r.crust, counts, report);
   report(Phase::Crust, 0.8);
   internal::split_non_manifold_vertices(r.crust, counts);
   report(Phase::Crust, 0.9);
-  internal::separate_touching_vertices(r.crust, kTouchingGap * tolerance, counts);
+  internal::separate_touching_vertices(r.crust, kTouchingGap * tolerance, counts, report);
   report(Phase::Crust, 1.0);
   r.stats.crust_vertices_separated = counts.vertices_separated;
   r.stats.crust_vertices_welded = counts.vertices_welded + counts.vertices_dissolved;

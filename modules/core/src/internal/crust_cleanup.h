@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
+#include "powercrust/progress.h"
 #include "powercrust/result.h"
 
 namespace powercrust::internal {
@@ -26,7 +27,8 @@ void weld_short_edges(Crust& crust, double tolerance, CleanupCounts& counts);
 // and its fan triangles overlap the other face; the vertex is removed from
 // both (never where a face would drop below three corners or the two
 // neighbours are already joined by an edge).
-void dissolve_two_face_vertices(Crust& crust, CleanupCounts& counts);
+void dissolve_two_face_vertices(Crust& crust, CleanupCounts& counts,
+                                const ProgressCallback& progress = {});
 
 // Where inner cells touch only at a vertex, the faces around that vertex
 // form several fans; each fan after the first gets its own copy of the
@@ -39,6 +41,7 @@ void split_non_manifold_vertices(Crust& crust, CleanupCounts& counts);
 // touch. Each such vertex moves by gap towards the centre of its own
 // neighbours, into its own sheet, so the sheets part (at most by a tenth of
 // the vertex's distance to that centre).
-void separate_touching_vertices(Crust& crust, double gap, CleanupCounts& counts);
+void separate_touching_vertices(Crust& crust, double gap, CleanupCounts& counts,
+                                const ProgressCallback& progress = {});
 
 }  // namespace powercrust::internal
