@@ -104,52 +104,75 @@ class LoopFreeGrowth {
     const std::vector<std::int32_t> link = grown_link(v);
     if (link.size() < 2) return false;
     auto local = [&](std::int32_t u) {
+      if (!member_[u]) return UINT32_MAX;
       return static_cast<std::uint32_t>(std::lower_bound(link.begin(), link.end(), u) -
                                         link.begin());
     };
+    // The link triangle of each cell around v, in local indices (UINT32_MAX
+    // for a vertex not grown).
+    auto for_triangles = [&](auto&& visit) {
+      stars_.for_cells(v, [&](std::int32_t c) {
+        std::uint32_t t[3];
+        int n = 0;
+        for (std::int32_t u0 : pd_.cell_poles[c])
+          if (vertex_id(u0, infinite_) != v) t[n++] = local(vertex_id(u0, infinite_));
+        visit(t);
+      });
+    };
     UnionFind link_parts(link.size());
+    for_triangles([&](const std::uint32_t* t) {
+      for (int i = 0; i < 3; ++i)
+        if (t[i] != UINT32_MAX && t[(i + 1) % 3] != UINT32_MAX) link_parts.unite(t[i], t[(i + 1) % 3]);
+    });
+    std::size_t part_count = 0;
+    for (std::uint32_t i = 0; i < link.size(); ++i) part_count += link_parts.find(i) == i;
+    if (part_count < 2) return false;  // the common case: no loop, nothing more to count
+    return all_discs(link.size(), link_parts, for_triangles) &&
+           part_count > grown_components(link, link_parts);
+  }
+
+  // Does every part of the grown link have Euler characteristic 1?
+  template <class ForTriangles>
+  static bool all_discs(std::size_t n, UnionFind& link_parts, ForTriangles&& for_triangles) {
     std::vector<std::uint64_t> edges;
-    std::vector<std::uint32_t> triangles_at;  // a vertex of each grown triangle
-    stars_.for_cells(v, [&](std::int32_t c) {
-      std::uint32_t t[3];
-      int n = 0, grown = 0;
-      for (std::int32_t u0 : pd_.cell_poles[c]) {
-        const std::int32_t u = vertex_id(u0, infinite_);
-        if (u == v) continue;
-        grown += member_[u];
-        t[n++] = member_[u] ? local(u) : UINT32_MAX;
-      }
+    std::vector<long> euler(n, 0);
+    for (std::uint32_t i = 0; i < n; ++i) ++euler[link_parts.find(i)];
+    for_triangles([&](const std::uint32_t* t) {
+      int grown = 0;
       for (int i = 0; i < 3; ++i) {
         const std::uint32_t a = t[i], b = t[(i + 1) % 3];
-        if (a == UINT32_MAX || b == UINT32_MAX) continue;
-        link_parts.unite(a, b);
-        edges.push_back((std::uint64_t(std::min(a, b)) << 32) | std::max(a, b));
+        grown += a != UINT32_MAX;
+        if (a != UINT32_MAX && b != UINT32_MAX)
+          edges.push_back((std::uint64_t(std::min(a, b)) << 32) | std::max(a, b));
       }
-      if (grown == 3) triangles_at.push_back(t[0]);
+      if (grown == 3) ++euler[link_parts.find(t[0])];
     });
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    // Per part (by its root): vertices - edges + triangles.
-    std::vector<long> euler(link.size(), 0);
-    for (std::uint32_t i = 0; i < link.size(); ++i) ++euler[link_parts.find(i)];
     for (std::uint64_t e : edges) --euler[link_parts.find(static_cast<std::uint32_t>(e >> 32))];
-    for (std::uint32_t t : triangles_at) ++euler[link_parts.find(t)];
+    for (std::uint32_t i = 0; i < n; ++i)
+      if (link_parts.find(i) == i && euler[i] != 1) return false;
+    return true;
+  }
+
+  // How many components of the grown set the parts of the link touch.
+  std::size_t grown_components(const std::vector<std::int32_t>& link, UnionFind& link_parts) {
     std::vector<std::uint32_t> components;
-    std::size_t part_count = 0;
     for (std::uint32_t i = 0; i < link.size(); ++i)
-      if (link_parts.find(i) == i) {
-        if (euler[i] != 1) return false;
-        ++part_count;
-        components.push_back(parts_.find(static_cast<std::uint32_t>(link[i])));
-      }
+      if (link_parts.find(i) == i) components.push_back(parts_.find(static_cast<std::uint32_t>(link[i])));
     std::sort(components.begin(), components.end());
-    components.erase(std::unique(components.begin(), components.end()), components.end());
-    return part_count > components.size();
+    return static_cast<std::size_t>(std::unique(components.begin(), components.end()) -
+                                    components.begin());
   }
 
   void join(std::int32_t v) {
-    for (std::int32_t u : grown_link(v)) parts_.unite(static_cast<std::uint32_t>(v),
-                                                      static_cast<std::uint32_t>(u));
+    stars_.for_cells(v, [&](std::int32_t c) {
+      for (std::int32_t u0 : pd_.cell_poles[c]) {
+        const std::int32_t u = vertex_id(u0, infinite_);
+        if (u != v && member_[u])
+          parts_.unite(static_cast<std::uint32_t>(v), static_cast<std::uint32_t>(u));
+      }
+    });
     member_[v] = 1;
   }
 
