@@ -17,13 +17,13 @@
   const hash = new URLSearchParams(location.hash.slice(1));
   if (hash.has('snapshot') && !data.snapshot) data.snapshot = { width: 1200, height: 600 };
   const snapshot = Boolean(data.snapshot);
-  // #hide=crust and #show=axis,samples set the layers' first state. The
-  // medial axis and the samples start hidden: inside the solid, where they
-  // belong, they would only poke through the thinned crust here and there.
+  // #hide=crust and #show=samples set the layers' first state. The samples
+  // start hidden; the medial axis starts shown, seen through the crust,
+  // which turns translucent while the axis is on (see seeThrough).
   const list = (key) => new Set((hash.get(key) || '').split(',').filter(Boolean));
   const hidden = list('hide');
   const shown = list('show');
-  const startsHidden = new Set(['axis', 'samples']);
+  const startsHidden = new Set(['samples']);
 
   // Little-endian typed arrays, base64 in the JSON (x86 and ARM browsers
   // are little-endian, as is the writer).
@@ -218,6 +218,20 @@
     resize();
   }
 
+  // The medial axis lies inside the solid: while both are shown the crust
+  // is drawn translucent, so the axis shows through it.
+  function seeThrough(layers) {
+    const crust = layers.find((l) => l.id === 'crust');
+    const axis = layers.find((l) => l.id === 'axis');
+    if (!crust || !axis) return;
+    const material = crust.object.material;
+    const through = crust.object.visible && axis.object.visible;
+    material.transparent = through;
+    material.opacity = through ? 0.35 : 1.0;
+    material.depthWrite = !through;
+    material.needsUpdate = true;
+  }
+
   function layerControls(layers, render) {
     const layerBox = document.getElementById('pc-layers');
     const markerBox = document.getElementById('pc-markers');
@@ -228,7 +242,11 @@
       box.id = 'pc-layer-' + layer.id;
       box.checked = startsHidden.has(layer.id) ? shown.has(layer.id) : !hidden.has(layer.id);
       layer.object.visible = box.checked;
-      box.addEventListener('change', () => { layer.object.visible = box.checked; render(); });
+      box.addEventListener('change', () => {
+        layer.object.visible = box.checked;
+        seeThrough(layers);
+        render();
+      });
       label.appendChild(box);
       if (layer.colour) {
         const swatch = document.createElement('span');
@@ -239,6 +257,7 @@
       label.appendChild(document.createTextNode(' ' + layer.label));
       (layer.colour ? markerBox : layerBox).appendChild(label);
     }
+    seeThrough(layers);
     if (!layers.some((l) => l.colour)) markerBox.appendChild(document.createTextNode('Nothing: no pole was relabeled and the crust is closed.'));
   }
 
