@@ -34,12 +34,18 @@ std::size_t repairs_of(const Result& r, Repair::Kind kind) {
   return n;
 }
 
+// Samples of a unit sphere at the origin and of a second sphere.
+std::vector<Point> unit_sphere_and(std::size_t n, double radius, const Point& centre,
+                                   unsigned seed) {
+  auto points = scaled_sphere(8000, 1.0, Point::Zero(), seed);
+  const auto second = scaled_sphere(n, radius, centre, seed + 1);
+  points.insert(points.end(), second.begin(), second.end());
+  return points;
+}
+
 // A unit sphere and a floater of radius 0.05 (volume ratio 1.25e-4).
 std::vector<Point> sphere_with_floater() {
-  auto points = scaled_sphere(8000, 1.0, Point::Zero(), 3);
-  const auto floater = scaled_sphere(300, 0.05, Point(1.6, 0.3, 0.2), 4);
-  points.insert(points.end(), floater.begin(), floater.end());
-  return points;
+  return unit_sphere_and(300, 0.05, Point(1.6, 0.3, 0.2), 3);
 }
 
 TEST(StrayPieces, AFloaterIsRemoved) {
@@ -70,12 +76,7 @@ TEST(StrayPieces, AnObjectAboveTheFractionStays) {
 
 // A hollow ball: samples on the unit sphere and on a sphere of radius 0.3
 // inside it. The shell between them is the solid, the inner ball a void.
-std::vector<Point> hollow_ball() {
-  auto points = scaled_sphere(8000, 1.0, Point::Zero(), 5);
-  const auto inner = scaled_sphere(2000, 0.3, Point::Zero(), 6);
-  points.insert(points.end(), inner.begin(), inner.end());
-  return points;
-}
+std::vector<Point> hollow_ball() { return unit_sphere_and(2000, 0.3, Point::Zero(), 5); }
 
 TEST(StrayPieces, AVoidIsFilled) {
   const Result r = reconstruct(hollow_ball());
