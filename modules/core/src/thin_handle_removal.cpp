@@ -50,7 +50,7 @@ class LoopFreeGrowth {
     std::vector<std::int32_t> kept_out;
     for (std::int32_t v : growth_order(side)) {
       ticker.step();
-      if (!fixed[v] && closes_loop(v) && can_keep_out(v, factor)) kept_out.push_back(v);
+      if (!fixed[v] && can_keep_out(v, factor) && closes_loop(v)) kept_out.push_back(v);
       else join(v);
     }
     let_back_in(kept_out);
