@@ -34,7 +34,7 @@ void add_basic_options(CLI::App& cli, Options& o) {
                  "(0 = keep all poles)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  cli.add_option("--threads", o.threads, "Worker threads for the noise handling (0 = all cores; the triangulations run on one)")->capture_default_str();
+  cli.add_option("--threads", o.threads, "Worker threads for the noise handling and the poles (0 = all cores; the triangulations run on one)")->capture_default_str();
 }
 
 // An option whose value may be left out: alone it means `alone`.

@@ -5,6 +5,7 @@ powercrust_module_library(core
   src/outlier_removal.cpp
   src/noise_smoothing.cpp
   src/delaunay_poles.cpp
+  src/pole_choice.cpp
   src/pole_thinning.cpp
   src/power_diagram.cpp
   src/labeling.cpp

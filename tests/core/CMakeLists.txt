@@ -8,7 +8,8 @@ powercrust_add_test(core_tests
   test_small_handle_removal.cpp
   test_sharp_corners.cpp
   test_stray_pieces.cpp
-  test_valid_solid.cpp)
+  test_valid_solid.cpp
+  test_thread_count.cpp)
 target_link_libraries(core_tests PRIVATE powercrust_test_support PowerCrust::core)
 
 # Its own executable: progress and cancellation, quick to build alone.

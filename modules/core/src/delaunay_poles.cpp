@@ -15,10 +15,11 @@
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include "internal/parallel_blocks.h"
 #include "internal/pole_set.h"
 #include "internal/pole_thinning.h"
 #include "internal/progress_ticker.h"
-#include "internal/skinnyness_test.h"
+#include "internal/voronoi_vertices.h"
 
 namespace powercrust::internal {
 namespace {
@@ -29,8 +30,6 @@ using Cb = CGAL::Triangulation_cell_base_with_info_3<std::int32_t, K,
                                                      CGAL::Delaunay_triangulation_cell_base_3<K>>;
 using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
 using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
-
-constexpr std::int32_t kCorner = -1;
 
 void report(const ProgressCallback& progress, Phase phase, double fraction) {
   if (progress) progress(phase, fraction);
@@ -73,9 +72,11 @@ Sites make_sites(const std::vector<Point>& samples, const Eigen::AlignedBox3d& b
 // insert_with_info, sequential): the same spatial sort of the indices, then
 // one insertion per point with the last vertex as hint. Written out so that
 // progress is reported (and a cancel can stop it) between insertions; the
-// insertion order, and so the triangulation, stays exactly CGAL's.
+// insertion order, and so the triangulation, stays exactly CGAL's. A
+// sample's vertex gets its rank in that order as info.
 Delaunay triangulate(const std::vector<Point>& samples, const Eigen::AlignedBox3d& bounds,
-                     double box_scale, const ProgressCallback& progress) {
+                     double box_scale, const ProgressCallback& progress,
+                     SpatialSamples& spatial) {
   const Sites sites = make_sites(samples, bounds, box_scale);
   report(progress, Phase::Delaunay, 0.01);
   std::vector<std::size_t> order(sites.points.size());
@@ -85,164 +86,64 @@ Delaunay triangulate(const std::vector<Point>& samples, const Eigen::AlignedBox3
   CGAL::spatial_sort<CGAL::Sequential_tag>(
       order.begin(), order.end(), SortTraits(CGAL::make_property_map(sites.points), K()));
   report(progress, Phase::Delaunay, 0.05);
+  spatial.sample_of_rank.clear();
+  spatial.sample_of_rank.reserve(samples.size());
+  spatial.positions.clear();
+  spatial.positions.reserve(samples.size());
 
   Delaunay dt;
   ProgressTicker ticker(progress, Phase::Delaunay, 0.05, 0.99, order.size(), kInsertStride);
   Delaunay::Vertex_handle hint;
   for (const std::size_t i : order) {
     hint = dt.insert(sites.points[i], hint);
-    if (hint != Delaunay::Vertex_handle()) hint->info() = sites.infos[i];
+    const std::int32_t sample = sites.infos[i];
+    if (sample != kCorner) {
+      hint->info() = static_cast<std::int32_t>(spatial.sample_of_rank.size());
+      spatial.sample_of_rank.push_back(sample);
+      spatial.positions.push_back(samples[sample]);
+    } else {
+      hint->info() = kCorner;
+    }
     ticker.step();
   }
   return dt;
 }
 
-struct VoronoiVertices {
-  std::vector<Point> centers;
-  std::vector<std::uint8_t> touches_box;
-  std::vector<std::array<std::int32_t, 4>> samples;  // the cell's vertices (kCorner = box)
-};
-
-// Numbers the finite cells and computes their circumcentres robustly: a
-// nearly flat tetrahedron's circumcentre is recomputed exactly when the
-// floating-point one cannot be trusted.
-VoronoiVertices voronoi_vertices(Delaunay& dt, const ProgressCallback& progress) {
-  ProgressTicker ticker(progress, Phase::Poles, 0.0, 0.4, dt.number_of_finite_cells(),
-                        kLoopStride);
+// Every finite cell's circumcentre, computed once and robustly: CGAL's
+// filtered formula, recomputed exactly where the floating-point centre
+// fails the in-sphere test (a nearly flat tetrahedron). Cells keep CGAL's
+// order, which is also their order in memory (sorting them by sample was
+// measured slower: the cells' reads then jump around). Each cell writes
+// only its own slots.
+VoronoiVertices voronoi_vertices(const Delaunay& dt, const ProgressCallback& progress) {
+  std::vector<Delaunay::Cell_handle> cells;
+  cells.reserve(dt.number_of_finite_cells());
+  for (auto c : dt.finite_cell_handles()) cells.push_back(c);
+  ProgressTicker ticker(progress, Phase::Poles, 0.0, 0.4, cells.size(), kLoopStride);
   VoronoiVertices vv;
-  vv.centers.reserve(dt.number_of_finite_cells());
-  vv.touches_box.reserve(dt.number_of_finite_cells());
-  CGAL::Robust_circumcenter_filtered_traits_3<K> traits;
+  vv.centers.resize(cells.size());
+  vv.touches_box.resize(cells.size());
+  vv.ranks.resize(cells.size());
+  const CGAL::Robust_circumcenter_filtered_traits_3<K> traits;
   const auto circumcenter = traits.construct_circumcenter_3_object();
-  std::int32_t index = 0;
-  for (auto c : dt.finite_cell_handles()) {
-    c->info() = index++;
+  parallel_blocks(cells.size(), ticker, [&](std::size_t i) {
+    const Delaunay::Cell_handle c = cells[i];
     const K::Point_3 p = circumcenter(c->vertex(0)->point(), c->vertex(1)->point(),
                                       c->vertex(2)->point(), c->vertex(3)->point());
-    vv.centers.emplace_back(p.x(), p.y(), p.z());
+    vv.centers[i] = Point(p.x(), p.y(), p.z());
     bool corner = false;
-    std::array<std::int32_t, 4> on_ball;
-    for (int i = 0; i < 4; ++i) {
-      on_ball[i] = c->vertex(i)->info();
-      corner |= on_ball[i] == kCorner;
+    for (int k = 0; k < 4; ++k) {
+      vv.ranks[i][k] = c->vertex(k)->info();
+      corner |= vv.ranks[i][k] == kCorner;
     }
-    vv.touches_box.push_back(corner);
-    vv.samples.push_back(on_ball);
-    ticker.step();
-  }
+    vv.touches_box[i] = corner;
+  });
   return vv;
 }
 
-// For each sample, the farthest Voronoi vertex (first pole), then the
-// farthest with a negative dot product against the first (second pole).
-// Two passes over the cells instead of a walk around every vertex.
-std::vector<std::array<std::int32_t, 2>> choose_pole_cells(const Delaunay& dt,
-                                                           const std::vector<Point>& samples,
-                                                           const VoronoiVertices& vv,
-                                                           const ProgressCallback& progress) {
-  ProgressTicker ticker(progress, Phase::Poles, 0.4, 0.6, 2 * vv.centers.size(), kLoopStride);
-  std::vector<std::array<std::int32_t, 2>> best(samples.size(), {kNoPole, kNoPole});
-  std::vector<double> best_d2(samples.size(), -1.0);
-  for (auto c : dt.finite_cell_handles()) {
-    ticker.step();
-    for (int i = 0; i < 4; ++i) {
-      const std::int32_t s = c->vertex(i)->info();
-      if (s == kCorner) continue;
-      const double d2 = (vv.centers[c->info()] - samples[s]).squaredNorm();
-      if (d2 > best_d2[s]) best_d2[s] = d2, best[s][0] = c->info();
-    }
-  }
-  std::fill(best_d2.begin(), best_d2.end(), -1.0);
-  for (auto c : dt.finite_cell_handles()) {
-    ticker.step();
-    for (int i = 0; i < 4; ++i) {
-      const std::int32_t s = c->vertex(i)->info();
-      if (s == kCorner || best[s][0] == kNoPole) continue;
-      const Point& v = vv.centers[c->info()];
-      const Point& p1 = vv.centers[best[s][0]];
-      if ((v - samples[s]).dot(p1 - samples[s]) >= 0) continue;
-      const double d2 = (v - samples[s]).squaredNorm();
-      if (d2 > best_d2[s]) best_d2[s] = d2, best[s][1] = c->info();
-    }
-  }
-  return best;
-}
-
-// The direction of the line through s's poles: s -> p1, or where p1's cell
-// reaches a box corner (the unbounded side of a sample on the convex hull,
-// whose farthest vertex points at the corner, not along the normal), p2 -> s.
-Point estimated_normal(const Point& s, const VoronoiVertices& vv,
-                       const std::array<std::int32_t, 2>& poles) {
-  if (vv.touches_box[poles[0]] && poles[1] != kNoPole)
-    return (s - vv.centers[poles[1]]).normalized();
-  return (vv.centers[poles[0]] - s).normalized();
-}
-
-// §6.1: per sample, the smallest LFS lower bound over its Voronoi vertices.
-std::vector<double> skinny_lfs_bounds(const Delaunay& dt, const std::vector<Point>& samples,
-                                      const VoronoiVertices& vv,
-                                      const std::vector<std::array<std::int32_t, 2>>& pole_cells,
-                                      double lambda, const ProgressCallback& progress) {
-  ProgressTicker ticker(progress, Phase::Poles, 0.6, 0.8, vv.centers.size(), kLoopStride);
-  std::vector<double> bound(samples.size(), std::numeric_limits<double>::infinity());
-  for (auto c : dt.finite_cell_handles()) {
-    ticker.step();
-    for (int i = 0; i < 4; ++i) {
-      const std::int32_t s = c->vertex(i)->info();
-      if (s == kCorner || pole_cells[s][0] == kNoPole) continue;
-      const Point normal = estimated_normal(samples[s], vv, pole_cells[s]);
-      bound[s] = std::min(bound[s], lfs_lower_bound(samples[s], normal, vv.centers[c->info()],
-                                                     lambda));
-    }
-  }
-  return bound;
-}
-
-// Discards the poles closer to their sample than the LFS bound (Lemma 2
-// says a pole is at least LFS(s) away); with sharp corners, both of them.
-void apply_noise_test(const std::vector<Point>& samples, const VoronoiVertices& vv,
-                      const std::vector<double>& bound, bool sharp,
-                      std::vector<std::array<std::int32_t, 2>>& pole_cells) {
-  for (std::size_t s = 0; s < samples.size(); ++s) {
-    bool failed = false;
-    for (std::int32_t& cell : pole_cells[s]) {
-      // An infinite bound: every Voronoi vertex lies within lambda of the
-      // normal, the cell is skinny and nothing bounds LFS from below.
-      if (cell == kNoPole || !std::isfinite(bound[s]) ||
-          (vv.centers[cell] - samples[s]).norm() >= bound[s])
-        continue;
-      cell = kNoPole;
-      failed = true;
-    }
-    if (failed && sharp) pole_cells[s] = {kNoPole, kNoPole};
-  }
-}
-
-// Over the cells' six edges rather than dt.finite_edges(): CGAL's edge
-// iterator circulates each edge to find its canonical cell, quadratic in
-// the degree of edges that hundreds of tetrahedra share (a torus's hole).
-std::vector<double> nearest_sample_distances(const Delaunay& dt, std::size_t n,
-                                             const ProgressCallback& progress) {
-  ProgressTicker ticker(progress, Phase::Poles, 0.85, 0.9, dt.number_of_finite_cells(),
-                        kLoopStride);
-  std::vector<double> nearest2(n, std::numeric_limits<double>::infinity());
-  for (auto c : dt.finite_cell_handles()) {
-    ticker.step();
-    for (int i = 0; i < 4; ++i)
-      for (int j = i + 1; j < 4; ++j) {
-        const std::int32_t a = c->vertex(i)->info(), b = c->vertex(j)->info();
-        if (a == kCorner || b == kCorner) continue;
-        const double d2 = CGAL::squared_distance(c->vertex(i)->point(), c->vertex(j)->point());
-        nearest2[a] = std::min(nearest2[a], d2);
-        nearest2[b] = std::min(nearest2[b], d2);
-      }
-  }
-  for (double& d : nearest2) d = std::sqrt(d);
-  return nearest2;
-}
-
 // A Voronoi vertex chosen by several samples becomes one pole.
-PoleSet gather_poles(const std::vector<Point>& samples, const VoronoiVertices& vv,
+PoleSet gather_poles(const std::vector<Point>& samples, const SpatialSamples& spatial,
+                     const VoronoiVertices& vv,
                      const std::vector<std::array<std::int32_t, 2>>& pole_cells,
                      const ProgressCallback& progress) {
   ProgressTicker ticker(progress, Phase::Poles, 0.8, 0.85, samples.size(), kLoopStride);
@@ -259,7 +160,10 @@ PoleSet gather_poles(const std::vector<Point>& samples, const VoronoiVertices& v
         poles.centers.push_back(vv.centers[cell]);
         poles.radii.push_back((vv.centers[cell] - samples[s]).norm());
         poles.touches_box.push_back(vv.touches_box[cell]);
-        poles.ball_samples.push_back(vv.samples[cell]);
+        std::array<std::int32_t, 4> on_ball;
+        for (int i = 0; i < 4; ++i)
+          on_ball[i] = vv.ranks[cell][i] == kCorner ? kNoPole : spatial.sample_of_rank[vv.ranks[cell][i]];
+        poles.ball_samples.push_back(on_ball);
       }
       poles.sample_poles[s][k] = pole_of_cell[cell];
     }
@@ -295,26 +199,22 @@ void index_pole_samples(PoleSet& poles) {
 
 PoleSet compute_poles(const std::vector<Point>& samples, const Eigen::AlignedBox3d& bounds,
                       const Options& options, const ProgressCallback& progress) {
-  report(progress, Phase::Delaunay, 0.0);
-  Delaunay dt = triangulate(samples, bounds, options.box_scale, progress);
-  report(progress, Phase::Delaunay, 1.0);
-
-  report(progress, Phase::Poles, 0.0);
-  const VoronoiVertices vv = voronoi_vertices(dt, progress);
-  report(progress, Phase::Poles, 0.4);
-  auto pole_cells = choose_pole_cells(dt, samples, vv, progress);
-  report(progress, Phase::Poles, 0.6);
-  const std::size_t chosen = count_cells(pole_cells, vv.centers.size());
-  if (options.noise_lambda > 0) {
-    const auto bound =
-        skinny_lfs_bounds(dt, samples, vv, pole_cells, options.noise_lambda, progress);
-    apply_noise_test(samples, vv, bound, options.sharp_corners, pole_cells);
-  }
+  SpatialSamples spatial;
+  VoronoiVertices vv;
+  {
+    report(progress, Phase::Delaunay, 0.0);
+    const Delaunay dt = triangulate(samples, bounds, options.box_scale, progress, spatial);
+    report(progress, Phase::Delaunay, 1.0);
+    report(progress, Phase::Poles, 0.0);
+    vv = voronoi_vertices(dt, progress);
+  }  // the triangulation is no longer needed: its memory goes before the poles'
+  report(progress, Phase::Poles, 0.45);
+  const SamplePoles chosen = choose_sample_poles(spatial, vv, options, progress);
   report(progress, Phase::Poles, 0.8);
-  PoleSet poles = gather_poles(samples, vv, pole_cells, progress);
-  poles.delaunay_cells = vv.centers.size();
-  poles.discarded_by_noise_test = chosen - poles.size();
-  poles.sample_spacing = nearest_sample_distances(dt, samples.size(), progress);
+  PoleSet poles = gather_poles(samples, spatial, vv, chosen.cells, progress);
+  poles.delaunay_cells = vv.size();
+  poles.discarded_by_noise_test = count_cells(chosen.chosen, vv.size()) - poles.size();
+  poles.sample_spacing = chosen.spacing;
   index_pole_samples(poles);
   report(progress, Phase::Poles, 0.9);
   poles.thinned = thin_contained_poles(poles, samples, options.pole_thinning, progress);

@@ -22,7 +22,6 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
-#include <unordered_map>
 #include <vector>
 
 #include "internal/pole_thinning.h"
@@ -46,13 +45,13 @@ class KeptBallGrid {
  public:
   static constexpr int kTriesPerCube = 16;
 
-  explicit KeptBallGrid(std::size_t capacity) : next_(capacity, -1) { heads_.reserve(capacity); }
+  explicit KeptBallGrid(std::size_t capacity) : next_(capacity, -1) {}
 
   void insert(std::int32_t ball, const Point& c, double radius) {
     const int level = std::ilogb(radius);
-    const Key key = cell_key(level, c, Eigen::Vector3d::Zero());
-    auto [it, fresh] = heads_.try_emplace(key, ball);
-    if (!fresh) next_[ball] = it->second, it->second = ball;
+    std::int32_t& head = heads_.slot(cell_key(level, c, Eigen::Vector3d::Zero()));
+    next_[ball] = head;
+    head = ball;
   }
 
   template <class Accept>  // Accept(ball) -> true: stop, that ball
@@ -63,10 +62,8 @@ class KeptBallGrid {
       for (int corner = 0; corner < 8; ++corner) {
         const Eigen::Vector3d offset((corner & 1) ? reach : -reach, (corner & 2) ? reach : -reach,
                                      (corner & 4) ? reach : -reach);
-        const auto it = heads_.find(cell_key(l, c, offset));
-        if (it == heads_.end()) continue;
         int tried = 0;
-        for (std::int32_t b = it->second; b >= 0 && tried < kTriesPerCube; b = next_[b], ++tried)
+        for (std::int32_t b = heads_.find(cell_key(l, c, offset)); b >= 0 && tried < kTriesPerCube; b = next_[b], ++tried)
           if (accept(b)) return b;
       }
     return -1;
@@ -80,13 +77,48 @@ class KeptBallGrid {
       return i == o.i && j == o.j && k == o.k && level == o.level;
     }
   };
-  struct KeyHash {
-    std::size_t operator()(const Key& key) const {
-      std::uint64_t h = static_cast<std::uint64_t>(key.level) * 0x9E3779B97F4A7C15ull;
-      for (std::int64_t v : {key.i, key.j, key.k})
-        h = (h ^ static_cast<std::uint64_t>(v)) * 0xBF58476D1CE4E5B9ull;
-      return static_cast<std::size_t>(h ^ (h >> 31));
+  static std::size_t hash(const Key& key) {
+    std::uint64_t h = static_cast<std::uint64_t>(key.level) * 0x9E3779B97F4A7C15ull;
+    for (std::int64_t v : {key.i, key.j, key.k})
+      h = (h ^ static_cast<std::uint64_t>(v)) * 0xBF58476D1CE4E5B9ull;
+    return static_cast<std::size_t>(h ^ (h >> 31));
+  }
+  // Cube -> the most recently kept ball in it (-1: none), open addressing
+  // with linear probing: a lookup is one or two cache lines, where a node
+  // map's was a pointer chase (most lookups find nothing).
+  class CubeHeads {
+   public:
+    CubeHeads() : slots_(1024) {}
+    std::int32_t find(const Key& key) const {
+      for (std::size_t i = hash(key) & (slots_.size() - 1);; i = (i + 1) & (slots_.size() - 1)) {
+        if (slots_[i].head < 0) return -1;
+        if (slots_[i].key == key) return slots_[i].head;
+      }
     }
+    std::int32_t& slot(const Key& key) {
+      if (2 * (used_ + 1) > slots_.size()) grow();
+      Slot& s = probe(slots_, key);
+      if (s.head < 0) s.key = key, ++used_;
+      return s.head;  // -1 for a fresh cube: the ball's next
+    }
+
+   private:
+    struct Slot {
+      Key key{};
+      std::int32_t head = -1;
+    };
+    static Slot& probe(std::vector<Slot>& slots, const Key& key) {
+      for (std::size_t i = hash(key) & (slots.size() - 1);; i = (i + 1) & (slots.size() - 1))
+        if (slots[i].head < 0 || slots[i].key == key) return slots[i];
+    }
+    void grow() {
+      std::vector<Slot> bigger(2 * slots_.size());
+      for (const Slot& s : slots_)
+        if (s.head >= 0) probe(bigger, s.key) = s;
+      slots_.swap(bigger);
+    }
+    std::vector<Slot> slots_;
+    std::size_t used_ = 0;
   };
   // The cube of `level` holding c + offset; `offset` picks one of the 8
   // cubes (side 2 * reach) that together cover the query's reach.
@@ -98,7 +130,7 @@ class KeptBallGrid {
     return {index(c.x() + offset.x()), index(c.y() + offset.y()), index(c.z() + offset.z()),
             level};
   }
-  std::unordered_map<Key, std::int32_t, KeyHash> heads_;
+  CubeHeads heads_;
   std::vector<std::int32_t> next_;
 };
 

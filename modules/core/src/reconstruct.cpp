@@ -20,6 +20,7 @@
 #include "internal/small_handle_removal.h"
 #include "internal/stray_pieces.h"
 #include "internal/thin_handle_removal.h"
+#include "internal/thread_limit.h"
 #include "powercrust/error.h"
 #include "powercrust/reconstruct.h"
 
@@ -222,6 +223,8 @@ FinalBalls all_balls(const internal::PoleSet& poles, const std::vector<PoleLabel
 Result reconstruct(const std::vector<Point>& points, const Options& options,
                    const ProgressCallback& progress) {
   validate(options);
+  // Every parallel step below runs on at most options.threads workers.
+  const internal::ThreadLimit threads(options.threads);
   Result r;
   PhaseClock clock(progress, r.stats);
   const ProgressCallback report = clock.callback();

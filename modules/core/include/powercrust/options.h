@@ -134,11 +134,12 @@ struct Options {
   // triangle pairs 474 at 1e-7, 0 at 1e-5, 7 at 1e-4. Range [0, 1e-3].
   double weld_tolerance = 1e-5;
 
-  // Worker threads; 0 = all hardware threads. Only the noise handling
-  // (outlier removal and smoothing, CGAL's point-set processing on oneTBB)
-  // runs in parallel. CGAL's Parallel_tag triangulations were measured
-  // slower on 2 cores (1M ellipsoid Delaunay 5-7 s sequential, 10.7-31 s
-  // with 2 threads), so both triangulations stay sequential.
+  // Worker threads (oneTBB); 0 = all hardware threads. The noise handling
+  // (CGAL's point-set processing) and the per-cell and per-sample passes of
+  // the poles step run in parallel; the result is the same for any number.
+  // CGAL's Parallel_tag triangulations were measured slower on 2 cores (1M
+  // ellipsoid Delaunay 5-7 s sequential, 10.7-31 s with 2 threads), so both
+  // triangulations stay sequential.
   unsigned threads = 0;
 };
 

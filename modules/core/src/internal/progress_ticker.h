@@ -27,6 +27,15 @@ class ProgressTicker {
       progress_(phase_, from_ + (to_ - from_) * double(done_) / double(total_));
   }
 
+  // k steps done at once (a block of a parallel loop): one report if the
+  // block crossed a stride boundary.
+  void steps(std::size_t k) {
+    const bool crossed = (done_ + k) / stride_ != done_ / stride_;
+    done_ += k;
+    if (crossed && progress_)
+      progress_(phase_, from_ + (to_ - from_) * double(done_) / double(total_));
+  }
+
  private:
   const ProgressCallback& progress_;
   Phase phase_;

@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// §5.1 (the poles) and §6.1 (the skinnyness test) for every sample, one
+// sample at a time: each reads only its own Delaunay cells and writes only
+// its own slots, so the samples run in parallel with a result that does not
+// depend on the thread count.
+#include <cmath>
+#include <limits>
+
+#include "internal/parallel_blocks.h"
+#include "internal/pole_set.h"
+#include "internal/skinnyness_test.h"
+#include "internal/voronoi_vertices.h"
+
+namespace powercrust::internal {
+namespace {
+
+// Per rank, its cells in ascending order (CSR): a rank's passes visit its
+// cells in the order a pass over all cells would.
+struct RankCells {
+  std::vector<std::size_t> offsets;
+  std::vector<std::int32_t> cells;
+  std::size_t begin(std::size_t r) const { return offsets[r]; }
+  std::size_t end(std::size_t r) const { return offsets[r + 1]; }
+};
+
+RankCells rank_cells(const VoronoiVertices& vv, std::size_t n) {
+  RankCells rc;
+  rc.offsets.assign(n + 1, 0);
+  for (const auto& cell : vv.ranks)
+    for (std::int32_t r : cell)
+      if (r != kCorner) ++rc.offsets[r + 1];
+  for (std::size_t r = 0; r < n; ++r) rc.offsets[r + 1] += rc.offsets[r];
+  rc.cells.resize(rc.offsets[n]);
+  std::vector<std::size_t> fill(rc.offsets.begin(), rc.offsets.end() - 1);
+  for (std::size_t c = 0; c < vv.size(); ++c)
+    for (std::int32_t r : vv.ranks[c])
+      if (r != kCorner) rc.cells[fill[r]++] = static_cast<std::int32_t>(c);
+  return rc;
+}
+
+// The work of one sample, by rank.
+class SampleWork {
+ public:
+  SampleWork(const SpatialSamples& samples, const VoronoiVertices& vv, const RankCells& rc,
+             const Options& options)
+      : pos_(samples.positions), vv_(vv), rc_(rc), options_(options) {}
+
+  void operator()(std::size_t r, std::array<std::int32_t, 2>& chosen,
+                  std::array<std::int32_t, 2>& kept, double& spacing) const {
+    kept = chosen = choose_poles(r);
+    spacing = nearest_sample_distance(r);
+    if (options_.noise_lambda > 0 && chosen[0] != kNoPole)
+      apply_noise_test(r, skinny_lfs_bound(r, chosen), kept);
+  }
+
+ private:
+  // The farthest Voronoi vertex of the sample (first pole), then the
+  // farthest with a negative dot product against the first (second pole);
+  // of equally far ones, the first in CGAL's order.
+  std::array<std::int32_t, 2> choose_poles(std::size_t r) const {
+    const Point& s = pos_[r];
+    std::array<std::int32_t, 2> best{kNoPole, kNoPole};
+    double best_d2 = -1.0;
+    for (std::size_t k = rc_.begin(r); k < rc_.end(r); ++k) {
+      const std::int32_t c = rc_.cells[k];
+      const double d2 = (vv_.centers[c] - s).squaredNorm();
+      if (d2 > best_d2) best_d2 = d2, best[0] = c;
+    }
+    if (best[0] == kNoPole) return best;
+    best_d2 = -1.0;
+    const Point& p1 = vv_.centers[best[0]];
+    for (std::size_t k = rc_.begin(r); k < rc_.end(r); ++k) {
+      const std::int32_t c = rc_.cells[k];
+      const Point& v = vv_.centers[c];
+      if ((v - s).dot(p1 - s) >= 0) continue;
+      const double d2 = (v - s).squaredNorm();
+      if (d2 > best_d2) best_d2 = d2, best[1] = c;
+    }
+    return best;
+  }
+
+  // Over the edges of the sample's cells (CGAL's edge iterator would
+  // circulate each edge to find its canonical cell, quadratic in the degree
+  // of edges that hundreds of tetrahedra share, as in a torus's hole).
+  double nearest_sample_distance(std::size_t r) const {
+    double nearest2 = std::numeric_limits<double>::infinity();
+    const Point& p = pos_[r];
+    for (std::size_t k = rc_.begin(r); k < rc_.end(r); ++k)
+      for (std::int32_t t : vv_.ranks[rc_.cells[k]]) {
+        if (t == kCorner || t == static_cast<std::int32_t>(r)) continue;
+        const Point& q = pos_[t];
+        const double dx = p.x() - q.x(), dy = p.y() - q.y(), dz = p.z() - q.z();
+        nearest2 = std::min(nearest2, dx * dx + dy * dy + dz * dz);
+      }
+    return std::sqrt(nearest2);
+  }
+
+  // The direction of the line through the sample's poles: s -> p1, or where
+  // p1's cell reaches a box corner (the unbounded side of a sample on the
+  // convex hull, whose farthest vertex points at the corner, not along the
+  // normal), p2 -> s.
+  Point estimated_normal(const Point& s, const std::array<std::int32_t, 2>& poles) const {
+    if (vv_.touches_box[poles[0]] && poles[1] != kNoPole)
+      return (s - vv_.centers[poles[1]]).normalized();
+    return (vv_.centers[poles[0]] - s).normalized();
+  }
+
+  // §6.1: the smallest LFS lower bound over the sample's Voronoi vertices.
+  double skinny_lfs_bound(std::size_t r, const std::array<std::int32_t, 2>& poles) const {
+    const Point& s = pos_[r];
+    const Point normal = estimated_normal(s, poles);
+    double bound = std::numeric_limits<double>::infinity();
+    for (std::size_t k = rc_.begin(r); k < rc_.end(r); ++k)
+      bound = std::min(bound, lfs_lower_bound(s, normal, vv_.centers[rc_.cells[k]],
+                                              options_.noise_lambda));
+    return bound;
+  }
+
+  // Discards the poles closer to the sample than the LFS bound (Lemma 2
+  // says a pole is at least LFS(s) away); with sharp corners, both of them.
+  void apply_noise_test(std::size_t r, double bound, std::array<std::int32_t, 2>& poles) const {
+    // An infinite bound: every Voronoi vertex lies within lambda of the
+    // normal, the cell is skinny and nothing bounds LFS from below.
+    if (!std::isfinite(bound)) return;
+    bool failed = false;
+    for (std::int32_t& cell : poles) {
+      if (cell == kNoPole || (vv_.centers[cell] - pos_[r]).norm() >= bound) continue;
+      cell = kNoPole;
+      failed = true;
+    }
+    if (failed && options_.sharp_corners) poles = {kNoPole, kNoPole};
+  }
+
+  const std::vector<Point>& pos_;
+  const VoronoiVertices& vv_;
+  const RankCells& rc_;
+  const Options& options_;
+};
+
+}  // namespace
+
+SamplePoles choose_sample_poles(const SpatialSamples& samples, const VoronoiVertices& vv,
+                                const Options& options, const ProgressCallback& progress) {
+  const std::size_t n = samples.sample_of_rank.size();
+  const RankCells rc = rank_cells(vv, n);
+  SamplePoles out;
+  out.chosen.resize(n);
+  out.cells.resize(n);
+  out.spacing.resize(n);
+  const SampleWork work(samples, vv, rc, options);
+  ProgressTicker ticker(progress, Phase::Poles, 0.45, 0.8, n, kLoopStride);
+  parallel_blocks(n, ticker, [&](std::size_t r) {
+    const std::int32_t s = samples.sample_of_rank[r];
+    work(r, out.chosen[s], out.cells[s], out.spacing[s]);
+  });
+  return out;
+}
+
+}  // namespace powercrust::internal
