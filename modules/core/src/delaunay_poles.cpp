@@ -207,6 +207,7 @@ PoleSet compute_poles(const std::vector<Point>& samples, const Eigen::AlignedBox
     report(progress, Phase::Delaunay, 1.0);
     report(progress, Phase::Poles, 0.0);
     vv = voronoi_vertices(dt, progress);
+    report(progress, Phase::Poles, 0.4);
   }  // the triangulation is no longer needed: its memory goes before the poles'
   report(progress, Phase::Poles, 0.45);
   const SamplePoles chosen = choose_sample_poles(spatial, vv, options, progress);
@@ -215,6 +216,7 @@ PoleSet compute_poles(const std::vector<Point>& samples, const Eigen::AlignedBox
   poles.delaunay_cells = vv.size();
   poles.discarded_by_noise_test = count_cells(chosen.chosen, vv.size()) - poles.size();
   poles.sample_spacing = chosen.spacing;
+  report(progress, Phase::Poles, 0.85);
   index_pole_samples(poles);
   report(progress, Phase::Poles, 0.9);
   poles.thinned = thin_contained_poles(poles, samples, options.pole_thinning, progress);
