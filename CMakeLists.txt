@@ -53,6 +53,7 @@ find_package(PCL 1.10 REQUIRED COMPONENTS common io search kdtree features filte
 find_package(CLI11 QUIET CONFIG)
 
 add_subdirectory(modules/core)
+add_subdirectory(modules/scan)  # PCL and core only
 add_subdirectory(modules/mesh)
 add_subdirectory(modules/report)
 add_subdirectory(modules/pcl)

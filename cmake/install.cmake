@@ -9,7 +9,7 @@ set(POWERCRUST_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/PowerCrust)
 
 # Every public header needs C++17 (inline constexpr, nested namespaces);
 # saying so on the targets hands it to consumers through the export.
-foreach(target powercrust_core powercrust_mesh powercrust_report powercrust_pcl)
+foreach(target powercrust_core powercrust_mesh powercrust_report powercrust_pcl powercrust_scan)
   if(TARGET ${target})
     target_compile_features(${target} PUBLIC cxx_std_17)
   endif()

@@ -27,13 +27,24 @@ void add_pipeline_options(CLI::App& cli, Arguments& a) {
       ->capture_default_str();
   cli.add_flag(
       "--no-filter", [&p](std::int64_t) { p.filter = false; }, "Skip outlier removal");
+  cli.add_flag("--ignore-poses", a.ignore_poses,
+               "Find the poses of a .conf's scans as if it had none (its poses are then only "
+               "compared with)");
+  cli.add_flag("--posed", a.posed,
+               "Point files are already in one frame: refine their alignment, no pose search");
+  cli.add_option("--turntable", p.search.turntable_degrees,
+                 "Scans without poses are a turntable sequence, this many degrees apart, in order")
+      ->check(CLI::Range(1.0, 180.0));
+  cli.add_option("--write-conf", a.write_conf,
+                 "Write the final poses as a Stanford .conf (scans that were left out omitted)");
 }
 
 }  // namespace
 
 void add_arguments(CLI::App& cli, Arguments& a) {
   cli.add_option("INPUT", a.inputs,
-                 "A Stanford .conf file, or point files (.ply/.xyz) already in one frame "
+                 "A Stanford .conf file, or scans (.ply/.pcd/.xyz) without poses, found from the "
+                 "data (--posed: already in one frame) "
                  "(default: datasets/stanford_bunny/data/bun.conf)");
   cli.add_option("-o,--output", a.output,
                  "The solid: .ply, .om, .off, .obj or .stl "

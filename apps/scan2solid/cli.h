@@ -8,7 +8,8 @@
 #include <CLI/CLI.hpp>
 
 #include "input_options.h"
-#include "pipeline.h"
+#include "powercrust/scan/pipeline.h"
+#include "scan_namespace.h"
 #include "powercrust/options.h"
 #include "report_outputs.h"
 
@@ -16,10 +17,12 @@ namespace scan2solid::app {
 
 struct Arguments {
   std::vector<std::string> inputs;  // one .conf, or point files; none = the bunny
-  std::string output, medial_axis, json, samples;
+  std::string output, medial_axis, json, samples, write_conf;
   std::string global = "rounds";
   bool quiet = false;
   bool no_refine = false;
+  bool ignore_poses = false;  // a .conf's poses are not used: found as for point files
+  bool posed = false;         // point files are already in one frame: no pose search
   PipelineOptions pipeline;
   powercrust::app::InputOptions input;  // --skip-nonfinite, --max-memory
   powercrust::app::ReportOutputs report;  // --report, --snapshot

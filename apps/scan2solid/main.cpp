@@ -2,24 +2,26 @@
 // scan2solid: Cyberware-style range scans (a Stanford .conf and its scans)
 // in; one watertight solid (the power crust) and its medial axis out.
 // With no arguments it runs on the shipped Stanford bunny.
+#include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <new>
 
 #include <CLI/CLI.hpp>
 
 #include "app_main.h"
 #include "cli.h"
+#include "crust_run.h"
 #include "interrupt.h"
 #include "memory_limit.h"
 #include "options_cli.h"
 #include "output_files.h"
-#include "pcl_console.h"
+#include "powercrust/scan/pcl_console.h"
 #include "plan.h"
 #include "powercrust/error.h"
 #include "powercrust/mesh/atomic_file.h"
 #include "powercrust/mesh/point_io.h"
-#include "powercrust/reconstruct.h"
 #include "run_summary.h"
 #include "powercrust/surface_check.h"
 #include "scan_progress.h"
@@ -33,14 +35,28 @@ using scan2solid::app::Arguments;
 using scan2solid::app::Plan;
 using Clock = std::chrono::steady_clock;
 
-// The mesh module reads the scans: PLY with range_grid, or xyz.
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// The mesh module reads PLY (with range_grid) and xyz, honouring
+// --skip-nonfinite; the scan module reads PCD (pcl::io).
 scan2solid::PointReader point_reader(const pm::ReadOptions& options) {
-  return [options](const std::string& path) { return pm::read_point_file(path, options).points; };
+  return [options](const std::string& path) {
+    if (lower_extension(path) == ".pcd") return scan2solid::read_pcd_points(path);
+    return pm::read_point_file(path, options).points;
+  };
 }
 
 void apply_arguments(Arguments& a) {
   auto& r = a.pipeline.registration;
   r.refine = !a.no_refine;
+  // No .conf (or one whose poses are not to be trusted): find the poses.
+  const bool conf = a.inputs.empty() ||
+                    (a.inputs.size() == 1 && lower_extension(a.inputs[0]) == ".conf");
+  a.pipeline.find_poses = conf ? a.ignore_poses : !a.posed;
   r.global = a.global == "lum"    ? scan2solid::GlobalMethod::Lum
              : a.global == "none" ? scan2solid::GlobalMethod::None
                                   : scan2solid::GlobalMethod::Rounds;
@@ -75,7 +91,7 @@ int run(Arguments& a) {
 
   powercrust::app::TerminalProgress crust_progress(a.quiet);
   const powercrust::Result result = powercrust::app::interruptible(  // Ctrl-C cancels it
-      [&] { return powercrust::reconstruct(scans.points, a.crust, crust_progress.callback()); });
+      [&] { return scan2solid::app::reconstruct_merged(scans.points, a.crust, crust_progress.callback()); });
   summary.has_crust = true;
   summary.crust = crust_summary(result, a.crust);
 

@@ -11,6 +11,7 @@
 #include "powercrust/mesh/poly_mesh.h"
 #include "powercrust/report/html_report.h"
 #include "powercrust/report/snapshot.h"
+#include "powercrust/scan/conf_file.h"
 #include "report_content.h"
 #include "report_outputs.h"
 
@@ -20,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 namespace pm = powercrust::mesh;
 
-void write_json(const std::string& text, const std::string& path) {
+void write_text(const std::string& text, const std::string& path) {
   pm::AtomicFile file(path);
   std::ofstream out(file.temp_path());
   out << text;
@@ -40,6 +41,35 @@ void write_all(const std::vector<std::string>& paths, std::vector<std::string>& 
   }
 }
 
+// The scan files as the written .conf will name them: relative to its folder.
+std::vector<std::string> scan_files_for(const Plan& plan, const std::string& conf_path) {
+  std::vector<std::string> paths = plan.input.point_files;
+  if (!plan.input.conf.empty())
+    for (const auto& scan : powercrust::scan::read_conf_file(plan.input.conf).scans)
+      paths.push_back(scan.path);
+  const fs::path folder = fs::absolute(fs::path(conf_path)).parent_path();
+  for (std::string& p : paths) p = fs::absolute(p).lexically_normal().lexically_relative(folder).string();
+  return paths;
+}
+
+// The final poses; scans that were left out have none and are omitted.
+std::string conf_of(const Plan& plan, const RunSummary& summary) {
+  const std::vector<std::string> all = scan_files_for(plan, plan.conf_out);
+  std::vector<std::string> files;
+  std::vector<powercrust::scan::Pose> poses;
+  std::string left_out;
+  for (std::size_t s = 0; s < summary.pipeline.scans.size() && s < all.size(); ++s) {
+    const auto& scan = summary.pipeline.scans[s];
+    if (scan.left_out) {
+      left_out += "# left out (overlaps no other scan): " + all[s] + "\n";
+      continue;
+    }
+    files.push_back(all[s]);
+    poses.push_back(scan.pose);
+  }
+  return powercrust::scan::conf_text(files, poses) + left_out;
+}
+
 }  // namespace
 
 void write_outputs(const Plan& plan, const powercrust::Result& result, RunSummary& summary,
@@ -54,6 +84,9 @@ void write_outputs(const Plan& plan, const powercrust::Result& result, RunSummar
   if (!plan.medial_axis.empty())
     write_all({plan.medial_axis}, done,
               [&](const std::string& path) { pm::write_mesh(medial_axis, path); });
+  if (!plan.conf_out.empty())
+    write_all({plan.conf_out}, done,
+              [&](const std::string& path) { write_text(conf_of(plan, summary), path); });
   if (!plan.samples.empty())
     write_all({plan.samples}, done, [&](const std::string& path) {
       powercrust::mesh::write_point_file(result.samples, path);
@@ -75,7 +108,7 @@ void write_outputs(const Plan& plan, const powercrust::Result& result, RunSummar
   summary.total_seconds = std::chrono::duration<double>(now - start).count();
   if (!plan.json.empty())
     write_all({plan.json}, done,
-              [&](const std::string& path) { write_json(summary_json(summary), path); });
+              [&](const std::string& path) { write_text(summary_json(summary), path); });
 }
 
 }  // namespace scan2solid::app

@@ -78,6 +78,7 @@ Plan make_plan(const Arguments& a) {
   plan.medial_axis = a.medial_axis;
   plan.json = a.json;
   plan.samples = a.samples;
+  plan.conf_out = a.write_conf;
   plan.report = a.report.report;
   plan.snapshot = a.report.snapshot;
   plan.reference = a.report.reference;
@@ -93,6 +94,9 @@ Plan make_plan(const Arguments& a) {
     require_mesh_extension(path), require_folder(path, plan.folder);
   if (!plan.json.empty()) require_folder(plan.json, plan.folder);
   if (!plan.samples.empty()) require_folder(plan.samples, plan.folder);
+  if (!plan.conf_out.empty()) require_folder(plan.conf_out, plan.folder);
+  if (!plan.conf_out.empty() && lower_extension(plan.conf_out) != ".conf")
+    throw powercrust::Error(plan.conf_out + ": --write-conf wants a .conf file name");
   powercrust::app::check_report_outputs({plan.report, plan.snapshot, plan.reference}, plan.folder);
   return plan;
 }

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "cli.h"
-#include "pipeline.h"
+#include "powercrust/scan/pipeline.h"
 
 namespace scan2solid::app {
 
@@ -17,6 +17,7 @@ struct Plan {
   std::string medial_axis;          // empty: not written
   std::string json;                 // empty: not written
   std::string samples;              // empty: not written
+  std::string conf_out;             // --write-conf; empty: not written
   std::string report, snapshot;     // .html and .png; empty: not written
   std::string reference;            // mesh for the report's worst points; empty: none
   std::string folder;               // to create before writing (default outputs)

@@ -5,7 +5,8 @@
 // count and percentage, redrawn in place on a TTY, and its time at the end.
 #include <chrono>
 
-#include "stage.h"
+#include "powercrust/scan/stage.h"
+#include "scan_namespace.h"
 
 namespace scan2solid::app {
 

@@ -25,13 +25,28 @@ std::string length(double value, const Units& u) {
 
 void print_scans(const PipelineReport& r, std::FILE* out) {
   const Units u = units_of(r);
-  std::fprintf(out, "%-14s %8s %8s %5s %14s %14s\n", "scan", "points", "kept", "nbrs",
-               "residual before", "after");
-  for (const ScanSummary& s : r.scans)
-    std::fprintf(out, "%-14s %8zu %8zu %5zu %14s %14s\n", s.name.c_str(), s.points_read,
-                 s.points_kept, s.alignment.neighbours.size(),
+  std::fprintf(out, "%-14s %8s %8s %5s %14s %14s %8s %8s %12s\n", "scan", "points", "kept", "nbrs",
+               "residual before", "after", "overlap", "to given", "");
+  for (const ScanSummary& s : r.scans) {
+    char angle[32];
+    std::snprintf(angle, sizeof angle, "%.3f deg", s.rotation_to_given);
+    std::fprintf(out, "%-14s %8zu %8zu %5zu %14s %14s %7.0f%% %8s %12s%s\n", s.name.c_str(),
+                 s.points_read, s.points_kept, s.alignment.neighbours.size(),
                  length(s.alignment.residual_before, u).c_str(),
-                 length(s.alignment.residual_after, u).c_str());
+                 length(s.alignment.residual_after, u).c_str(), 100 * s.alignment.overlap_after,
+                 angle, length(s.offset_to_given, u).c_str(), s.left_out ? "  LEFT OUT" : "");
+  }
+}
+
+void print_pose_search(const PipelineReport& r, std::FILE* out) {
+  if (!r.poses_searched) return;
+  std::fprintf(out, "pose search       %zu pairs aligned (FPFH voxel %s), %zu kept after ICP\n",
+               r.pairs_tried, length(r.feature_voxel, units_of(r)).c_str(), r.pairs_kept.size());
+  for (const ScanSummary& s : r.scans)
+    if (!s.left_out && s.placed_against != std::size_t(&s - r.scans.data()) &&
+        s.placed_against < r.scans.size())
+      std::fprintf(out, "  %s placed against %s\n", s.name.c_str(),
+                   r.scans[s.placed_against].name.c_str());
 }
 
 void print_points(const PipelineReport& r, std::FILE* out) {
@@ -68,6 +83,7 @@ void print_times(const RunSummary& s, std::FILE* out) {
 
 void print_summary(const RunSummary& s, std::FILE* out) {
   print_scans(s.pipeline, out);
+  print_pose_search(s.pipeline, out);
   print_points(s.pipeline, out);
   if (s.has_crust) print_crust(s.crust, out);
   print_times(s, out);

@@ -6,7 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "pipeline.h"
+#include "powercrust/scan/pipeline.h"
+#include "scan_namespace.h"
 #include "powercrust/progress.h"
 #include "powercrust/surface_check.h"
 

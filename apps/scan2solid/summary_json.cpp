@@ -38,6 +38,32 @@ std::string strings(const std::vector<std::string>& list) {
   return out + "]";
 }
 
+// A pose as a .conf writes it: tx ty tz qx qy qz qw (p_world = R(q)^T p + t).
+std::string pose(const Pose& p) {
+  Eigen::Quaterniond q(Eigen::Matrix3d(p.linear().transpose()));
+  q.normalize();
+  if (q.w() < 0) q.coeffs() = -q.coeffs();
+  const Eigen::Vector3d t = p.translation();
+  std::string out = "[";
+  const double v[7] = {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()};
+  for (int i = 0; i < 7; ++i) out += (i ? ", " : "") + number(v[i]);
+  return out + "]";
+}
+
+void write_pose_graph(std::ostream& out, const PipelineReport& r) {
+  if (!r.poses_searched) return;
+  out << "  \"pose_search\": {\"pairs_tried\": " << r.pairs_tried
+      << ", \"feature_voxel\": " << number(r.feature_voxel) << ", \"pairs_kept\": [";
+  for (std::size_t i = 0; i < r.pairs_kept.size(); ++i) {
+    const PairEdge& e = r.pairs_kept[i];
+    out << (i ? ", " : "") << "{\"source\": " << quoted(r.scans[e.source].name)
+        << ", \"target\": " << quoted(r.scans[e.target].name)
+        << ", \"overlap\": " << number(e.overlap) << ", \"residual\": " << number(e.residual)
+        << "}";
+  }
+  out << "]},\n";
+}
+
 void write_scans(std::ostream& out, const PipelineReport& r) {
   out << "  \"scans\": [\n";
   for (std::size_t i = 0; i < r.scans.size(); ++i) {
@@ -47,7 +73,15 @@ void write_scans(std::ostream& out, const PipelineReport& r) {
         << ", \"residual_before\": " << number(s.alignment.residual_before)
         << ", \"residual_after\": " << number(s.alignment.residual_after)
         << ", \"overlap_after\": " << number(s.alignment.overlap_after)
-        << ", \"moved\": " << number(s.alignment.moved) << "}"
+        << ", \"moved\": " << number(s.alignment.moved)
+        << ", \"left_out\": " << (s.left_out ? "true" : "false")
+        << ", \"pose_searched\": " << (s.pose_searched ? "true" : "false")
+        << ", \"placed_against\": "
+        << (s.pose_searched && !s.left_out ? quoted(r.scans[s.placed_against].name) : "null")
+        << ", \"given_pose\": " << pose(s.given) << ", \"found_pose\": " << pose(s.found)
+        << ", \"pose\": " << pose(s.pose)
+        << ", \"rotation_to_given_degrees\": " << number(s.rotation_to_given)
+        << ", \"offset_to_given\": " << number(s.offset_to_given) << "}"
         << (i + 1 < r.scans.size() ? "," : "") << "\n";
   }
   out << "  ],\n";
@@ -90,6 +124,7 @@ std::string summary_json(const RunSummary& s) {
   std::ostringstream out;
   out << "{\n  \"input\": " << quoted(s.input) << ",\n";
   write_scans(out, s.pipeline);
+  write_pose_graph(out, s.pipeline);
   write_points(out, s.pipeline);
   if (s.has_crust) write_crust(out, s.crust);
   write_times(out, s);

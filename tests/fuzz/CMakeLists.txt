@@ -23,8 +23,8 @@ add_library(fuzz_point_readers STATIC
 )
 # scan2solid's .conf parser and the pose it builds.
 add_library(fuzz_conf_parser STATIC
-  ${PROJECT_SOURCE_DIR}/apps/scan2solid/conf_file.cpp
-  ${PROJECT_SOURCE_DIR}/apps/scan2solid/scan_pose.cpp
+  ${PROJECT_SOURCE_DIR}/modules/scan/src/conf_file.cpp
+  ${PROJECT_SOURCE_DIR}/modules/scan/src/scan_pose.cpp
 )
 foreach(lib fuzz_point_readers fuzz_conf_parser)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${sanitizers})
@@ -32,7 +32,7 @@ foreach(lib fuzz_point_readers fuzz_conf_parser)
                                            ${PROJECT_SOURCE_DIR}/modules/core/include)
   target_link_libraries(${lib} PUBLIC Eigen3::Eigen)
 endforeach()
-target_include_directories(fuzz_conf_parser PUBLIC ${PROJECT_SOURCE_DIR}/apps/scan2solid)
+target_include_directories(fuzz_conf_parser PUBLIC ${PROJECT_SOURCE_DIR}/modules/scan/include)
 
 set(FUZZ_SECONDS 20 CACHE STRING "Seconds per harness for the ctest fuzz runs")
 foreach(reader xyz ply conf)

@@ -7,16 +7,16 @@
 #include <sstream>
 #include <string>
 
-#include "conf_file.h"
+#include "powercrust/scan/conf_file.h"
 #include "powercrust/error.h"
 #include "reader_checks.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
   try {
-    const scan2solid::ConfFile conf = scan2solid::parse_conf(in, "fuzz.conf", "scans");
+    const powercrust::scan::ConfFile conf = powercrust::scan::parse_conf(in, "fuzz.conf", "scans");
     if (conf.scans.empty()) powercrust::fuzz::broken("conf accepted without scans");
-    for (const scan2solid::ConfScan& s : conf.scans) {
+    for (const powercrust::scan::ConfScan& s : conf.scans) {
       if (s.file.empty() || s.line < 1) powercrust::fuzz::broken("scan without file or line");
       if (!s.pose.matrix().allFinite()) powercrust::fuzz::broken("non-finite pose");
       const double det = s.pose.linear().determinant();

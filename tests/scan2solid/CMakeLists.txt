@@ -1,4 +1,4 @@
-# scan2solid's scan pipeline (apps/scan2solid, library scan2solid_pipeline):
+# The scan module (modules/scan, PowerCrust::scan) behind scan2solid:
 # conf parsing, the pose convention on real scans, ICP, registration of a
 # perturbed scan, merging. Uses datasets/stanford_bunny of this repository.
 powercrust_add_test(scan2solid_tests
@@ -9,7 +9,7 @@ powercrust_add_test(scan2solid_tests
   registration_test.cpp
   merge_test.cpp
 )
-target_link_libraries(scan2solid_tests PRIVATE scan2solid_pipeline)
+target_link_libraries(scan2solid_tests PRIVATE PowerCrust::scan)
 target_compile_definitions(scan2solid_tests PRIVATE POWERCRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The app as a process (needs the mesh module).

@@ -3,9 +3,9 @@
 
 #include <stdexcept>
 
-#include "conf_file.h"
+#include "powercrust/scan/conf_file.h"
 
-namespace scan2solid::test {
+namespace powercrust::scan::test {
 
 std::string bunny_conf_path() {
   return std::string(POWERCRUST_SOURCE_DIR) + "/datasets/stanford_bunny/data/bun.conf";
@@ -23,4 +23,4 @@ std::vector<Scan> load_bunny_scans(const std::vector<std::string>& files) {
   return load_conf_scans(wanted, read_ply_points);
 }
 
-}  // namespace scan2solid::test
+}  // namespace powercrust::scan::test

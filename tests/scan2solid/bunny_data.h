@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "scan.h"
+#include "powercrust/scan/scan.h"
 
-namespace scan2solid::test {
+namespace powercrust::scan::test {
 
 std::string bunny_conf_path();
 
@@ -14,4 +14,4 @@ std::string bunny_conf_path();
 // placed at their conf poses, in the order asked for.
 std::vector<Scan> load_bunny_scans(const std::vector<std::string>& files);
 
-}  // namespace scan2solid::test
+}  // namespace powercrust::scan::test

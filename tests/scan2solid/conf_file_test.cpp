@@ -8,10 +8,10 @@
 #include <gtest/gtest.h>
 
 #include "bunny_data.h"
-#include "conf_file.h"
+#include "powercrust/scan/conf_file.h"
 #include "powercrust/error.h"
 
-namespace scan2solid {
+namespace powercrust::scan {
 namespace {
 
 namespace fs = std::filesystem;
@@ -108,4 +108,4 @@ TEST(ConfFile, ShippedBunnyConf) {
 }
 
 }  // namespace
-}  // namespace scan2solid
+}  // namespace powercrust::scan

@@ -4,10 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include "icp.h"
-#include "point_to_plane.h"
+#include "powercrust/scan/icp.h"
+#include "powercrust/scan/point_to_plane.h"
 
-namespace scan2solid {
+namespace powercrust::scan {
 namespace {
 
 // A bumpy patch z = f(x, y), sampled on a grid: curved in every direction,
@@ -49,4 +49,4 @@ TEST(Icp, RecoversASmallMotion) {
 }
 
 }  // namespace
-}  // namespace scan2solid
+}  // namespace powercrust::scan

@@ -4,12 +4,12 @@
 #include <gtest/gtest.h>
 
 #include "bunny_data.h"
-#include "outlier_filter.h"
-#include "pipeline.h"
+#include "powercrust/scan/outlier_filter.h"
+#include "powercrust/scan/pipeline.h"
 #include "powercrust/error.h"
-#include "scan_merge.h"
+#include "powercrust/scan/scan_merge.h"
 
-namespace scan2solid {
+namespace powercrust::scan {
 namespace {
 
 std::vector<Point> grid(int n, double step, const Point& offset) {
@@ -66,4 +66,4 @@ TEST(Pipeline, TwoBunnyScansMergeToOneScanDensity) {
 }
 
 }  // namespace
-}  // namespace scan2solid
+}  // namespace powercrust::scan

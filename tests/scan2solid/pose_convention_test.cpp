@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 
 #include "bunny_data.h"
-#include "matches.h"
-#include "scan_surface.h"
+#include "powercrust/scan/matches.h"
+#include "powercrust/scan/scan_surface.h"
 
-namespace scan2solid {
+namespace powercrust::scan {
 namespace {
 
 double median(std::vector<double> v) {
@@ -55,4 +55,4 @@ TEST(PoseConvention, ConjugateRotationAlignsBun045WithBun000) {
 }
 
 }  // namespace
-}  // namespace scan2solid
+}  // namespace powercrust::scan

@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "bunny_data.h"
-#include "registration.h"
+#include "powercrust/scan/registration.h"
 
-namespace scan2solid {
+namespace powercrust::scan {
 namespace {
 
 Point centroid(const std::vector<Point>& points) {
@@ -91,4 +91,4 @@ TEST_F(TwoScans, LumAlsoRecoversPerturbedPose) {
 }
 
 }  // namespace
-}  // namespace scan2solid
+}  // namespace powercrust::scan

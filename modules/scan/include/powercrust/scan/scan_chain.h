@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The scan module in PCL's terms, for a PCL processing chain:
+//
+//   std::vector<powercrust::scan::CloudScan> scans = ...;   // pcl::PointCloud<pcl::PointXYZ>
+//   powercrust::scan::PipelineOptions options;
+//   options.find_poses = true;                               // no poses known
+//   auto out = powercrust::scan::align_and_merge(scans, options);
+//   pcl::PowerCrust<pcl::PointNormal> crust;                 // modules/pcl
+//   crust.setInputCloud(out.merged);
+//
+// Per scan: statistical outlier removal (pcl::StatisticalOutlierRemoval),
+// poses found from FPFH features (pcl::FPFHEstimation,
+// pcl::SampleConsensusPrerejective) when asked, point-to-plane
+// refinement, the global step, the voxel merge. The only header of the
+// module that includes PCL.
+#include <string>
+#include <vector>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include "powercrust/scan/pipeline.h"
+
+namespace powercrust::scan {
+
+struct CloudScan {
+  std::string name;  // for reports
+  pcl::PointCloud<pcl::PointXYZ>::ConstPtr cloud;  // the scan's own frame; NaN points are skipped
+  Pose pose = Pose::Identity();  // scan frame -> world (a guess; ignored with find_poses)
+};
+
+struct ChainResult {
+  // The merged samples (world frame) with unit normals: PCA over 16
+  // neighbours, turned away from the cloud's centroid (right for bodies
+  // that are star-shaped about it; the power crust does not need them).
+  pcl::PointCloud<pcl::PointNormal>::Ptr merged;
+  std::vector<Pose> poses;  // final, per scan (left-out scans: see report)
+  PipelineReport report;
+};
+
+// Throws powercrust::Error on an empty list, a null or too small cloud.
+ChainResult align_and_merge(const std::vector<CloudScan>& scans,
+                            const PipelineOptions& options = {},
+                            const StageProgress& progress = {});
+
+// Points to a PointNormal cloud with normals as in ChainResult::merged.
+pcl::PointCloud<pcl::PointNormal>::Ptr point_normal_cloud(const std::vector<Point>& points);
+
+}  // namespace powercrust::scan
