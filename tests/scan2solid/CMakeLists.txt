@@ -8,6 +8,8 @@ powercrust_add_test(scan2solid_tests
   icp_test.cpp
   registration_test.cpp
   merge_test.cpp
+  pose_search_test.cpp
+  scan_readers_test.cpp
 )
 target_link_libraries(scan2solid_tests PRIVATE PowerCrust::scan)
 target_compile_definitions(scan2solid_tests PRIVATE POWERCRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

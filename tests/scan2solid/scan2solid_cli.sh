@@ -51,5 +51,22 @@ for f in two.ply two_mat.ply two.json; do [ -s "$f" ] || fail "missing $f"; done
 grep -q '"closed_2_manifold": true' two.json || fail "crust not a closed 2-manifold"
 grep -q '"name": "bun045.ply"' two.json || fail "no bun045 in the summary"
 
+# The same two scans listed without a .conf (no poses): the pose search
+# runs, and the written .conf names scan files that exist relative to it.
+"$bin" "$data/bun000.ply" "$data/bun045.ply" -o free.ply --json free.json \
+  --write-conf free.conf --quiet 2>err.txt
+code=$?
+[ "$code" -eq 0 ] || fail "run without poses: exit $code: $(cat err.txt)"
+grep -q '"pose_searched": true' free.json || fail "no pose search in the summary"
+[ "$(grep -c '^bmesh ' free.conf)" -eq 2 ] || fail "written conf lacks two bmesh lines"
+for f in $(awk '/^bmesh/ {print $2}' free.conf); do [ -f "$f" ] || fail "conf names missing $f"; done
+# With bun.conf's poses ignored, bun045 is found within 1 mm of them.
+"$bin" two.conf --ignore-poses -o free2.ply --json free2.json --quiet 2>err.txt ||
+  fail "--ignore-poses: $(cat err.txt)"
+off=$(grep -o '"name": "bun045.ply"[^}]*' free2.json | grep -o '"offset_to_given": [0-9.e-]*' | awk '{print $2}')
+awk -v o="$off" 'BEGIN { exit !(o != "" && o < 0.001) }' || fail "bun045 found $off m from bun.conf"
+expect_error "--write-conf wants a .conf" two.conf --write-conf x.txt -o x.ply
+expect_error "nothing.pcd: no such file" nothing.pcd -o x.ply
+
 [ "$failures" -eq 0 ] && echo "all scan2solid CLI checks passed"
 exit "$failures"
