@@ -12,7 +12,6 @@
 
 #include "app_main.h"
 #include "cli.h"
-#include "crust_run.h"
 #include "interrupt.h"
 #include "memory_limit.h"
 #include "options_cli.h"
@@ -22,6 +21,7 @@
 #include "powercrust/error.h"
 #include "powercrust/mesh/atomic_file.h"
 #include "powercrust/mesh/point_io.h"
+#include "powercrust/reconstruct.h"
 #include "run_summary.h"
 #include "powercrust/surface_check.h"
 #include "scan_progress.h"
@@ -89,9 +89,13 @@ int run(Arguments& a) {
   summary.pipeline = scans.report;
   powercrust::app::check_memory(scans.points.size(), a.input.memory);
 
+  // The core on the merged points in double precision, not pcl::PowerCrust:
+  // a PCL cloud holds floats, and measured on the bunny (bun.conf, defaults)
+  // the float-rounded cloud gives a crust with 2 self-intersecting triangle
+  // pairs (evaluate.py: not a valid solid) where the doubles give none.
   powercrust::app::TerminalProgress crust_progress(a.quiet);
   const powercrust::Result result = powercrust::app::interruptible(  // Ctrl-C cancels it
-      [&] { return scan2solid::app::reconstruct_merged(scans.points, a.crust, crust_progress.callback()); });
+      [&] { return powercrust::reconstruct(scans.points, a.crust, crust_progress.callback()); });
   summary.has_crust = true;
   summary.crust = crust_summary(result, a.crust);
 

@@ -49,7 +49,7 @@ void prepare(Workspace& w, const std::vector<Scan>& scans, const PoseSearchOptio
   w.voxel = feature_voxel(scans, w.spacing, o.coarse.feature_points);
   for (std::size_t s = 0; s < scans.size(); ++s) {
     w.features.emplace_back(scans[s].points, w.voxel, o.coarse);
-    report(progress, Stage::PoseSearch, s + 1, total);
+    report(progress, Stage::PoseSearch, std::min(s + 1, total - 1), total);
   }
 }
 
@@ -99,7 +99,7 @@ std::vector<PairEdge> all_pairs(const Workspace& w, const PoseSearchOptions& o, 
     for (std::size_t j = i + 1; j < n; ++j) {
       ++tried;
       kept[i][j] = try_pair(w, i, j, o, o.coarse, edges);
-      report(progress, Stage::PoseSearch, ++done, total);
+      report(progress, Stage::PoseSearch, std::min(++done, total - 1), total);  // done: at the end
     }
   const std::vector<bool> placed = spanning_pose_tree(n, edges, anchor).placed;
   CoarseOptions harder = o.coarse;
@@ -129,7 +129,7 @@ std::vector<PairEdge> turntable_pairs(const Workspace& w, const PoseSearchOption
                            o.step_tolerance;
     if (!turns) matches[i].found = false;
     if (turns && (!step || matches[i].inlier_fraction > step->inlier_fraction)) step = &matches[i];
-    report(progress, Stage::PoseSearch, ++done, total);
+    report(progress, Stage::PoseSearch, std::min(++done, total - 1), total);  // done: at the end
   }
   std::vector<PairEdge> edges;
   for (std::size_t i = 0; i < n && !(n == 2 && i == 1); ++i) {
