@@ -65,6 +65,7 @@ for f in $(awk '/^bmesh/ {print $2}' free.conf); do [ -f "$f" ] || fail "conf na
   fail "--ignore-poses: $(cat err.txt)"
 off=$(grep -o '"name": "bun045.ply"[^}]*' free2.json | grep -o '"offset_to_given": [0-9.e-]*' | awk '{print $2}')
 awk -v o="$off" 'BEGIN { exit !(o != "" && o < 0.001) }' || fail "bun045 found $off m from bun.conf"
+rm -f err.txt  # expect_error compares the folder before and after
 expect_error "--write-conf wants a .conf" two.conf --write-conf x.txt -o x.ply
 expect_error "nothing.pcd: no such file" nothing.pcd -o x.ply
 
