@@ -2,8 +2,10 @@
 // scan2solid: Cyberware-style range scans (a Stanford .conf and its scans)
 // in; one watertight solid (the power crust) and its medial axis out.
 // With no arguments it runs on the shipped Stanford bunny.
+#include <cctype>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <new>
 
 #include <CLI/CLI.hpp>
@@ -14,7 +16,7 @@
 #include "memory_limit.h"
 #include "options_cli.h"
 #include "output_files.h"
-#include "pcl_console.h"
+#include "powercrust/scan/pcl_console.h"
 #include "plan.h"
 #include "powercrust/error.h"
 #include "powercrust/mesh/atomic_file.h"
@@ -33,14 +35,28 @@ using scan2solid::app::Arguments;
 using scan2solid::app::Plan;
 using Clock = std::chrono::steady_clock;
 
-// The mesh module reads the scans: PLY with range_grid, or xyz.
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// The mesh module reads PLY (with range_grid) and xyz, honouring
+// --skip-nonfinite; the scan module reads PCD (pcl::io).
 scan2solid::PointReader point_reader(const pm::ReadOptions& options) {
-  return [options](const std::string& path) { return pm::read_point_file(path, options).points; };
+  return [options](const std::string& path) {
+    if (lower_extension(path) == ".pcd") return scan2solid::read_pcd_points(path);
+    return pm::read_point_file(path, options).points;
+  };
 }
 
 void apply_arguments(Arguments& a) {
   auto& r = a.pipeline.registration;
   r.refine = !a.no_refine;
+  // No .conf (or one whose poses are not to be trusted): find the poses.
+  const bool conf = a.inputs.empty() ||
+                    (a.inputs.size() == 1 && lower_extension(a.inputs[0]) == ".conf");
+  a.pipeline.find_poses = conf ? a.ignore_poses : !a.posed;
   r.global = a.global == "lum"    ? scan2solid::GlobalMethod::Lum
              : a.global == "none" ? scan2solid::GlobalMethod::None
                                   : scan2solid::GlobalMethod::Rounds;
@@ -73,6 +89,10 @@ int run(Arguments& a) {
   summary.pipeline = scans.report;
   powercrust::app::check_memory(scans.points.size(), a.input.memory);
 
+  // The core on the merged points in double precision, not pcl::PowerCrust:
+  // a PCL cloud holds floats, and measured on the bunny (bun.conf, defaults)
+  // the float-rounded cloud gives a crust with 2 self-intersecting triangle
+  // pairs (evaluate.py: not a valid solid) where the doubles give none.
   powercrust::app::TerminalProgress crust_progress(a.quiet);
   const powercrust::Result result = powercrust::app::interruptible(  // Ctrl-C cancels it
       [&] { return powercrust::reconstruct(scans.points, a.crust, crust_progress.callback()); });
