@@ -14,7 +14,6 @@
 #include <cstdio>
 #include <cstdint>
 #include <cstdlib>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -27,6 +26,7 @@
 #include "powercrust/mesh/poly_mesh.h"
 #include "powercrust/progress.h"
 #include "powercrust/reconstruct.h"
+#include "shape_samples.h"
 
 namespace {
 
@@ -38,26 +38,6 @@ using powercrust::Point;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-std::vector<Point> sample(const std::string& shape, std::size_t n) {
-  std::mt19937 rng(1);
-  std::normal_distribution<double> g;
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<Point> pts;
-  while (pts.size() < n) {
-    if (shape == "torus") {
-      const double a = 2 * M_PI * u(rng), b = 2 * M_PI * u(rng);
-      if (u(rng) * 1.3 > 1 + 0.3 * std::cos(b)) continue;
-      pts.emplace_back((1 + 0.3 * std::cos(b)) * std::cos(a), (1 + 0.3 * std::cos(b)) * std::sin(a),
-                       0.3 * std::sin(b));
-      continue;
-    }
-    const Point d = Point(g(rng), g(rng), g(rng)).normalized();
-    if (shape == "ellipsoid") pts.push_back(d.cwiseProduct(Point(1, 0.7, 0.5)));
-    else pts.push_back(d * (1 + 0.1 * std::sin(5 * d.x()) * std::sin(5 * d.y()) * std::sin(5 * d.z())));
-  }
-  return pts;
 }
 
 // Delaunay + poles (farthest Voronoi vertex, farthest on the other side) +
@@ -236,7 +216,7 @@ int main(int argc, char** argv) {
   print_header();
   for (const std::string& shape : args.shapes)
     for (std::size_t n : args.sizes) {
-      const auto pts = sample(shape, n);
+      const auto pts = powercrust::bench::sample_shape(shape, n);
       Report floor;
       floor.fill(-1);
       if (n <= args.floor_limit && (shape != "torus" || n <= args.floor_limit_torus))
