@@ -57,6 +57,9 @@ void print_summary(const Result& r, const Options& o, const SurfaceTopology& t, 
                s.power_shape_vertices, s.power_shape_triangles, s.power_shape_edges);
   std::fprintf(out, "non-manifold      %zu vertices split, %zu touching vertices parted\n",
                s.non_manifold_vertices_split, s.crust_vertices_separated);
+  std::fprintf(out, "self-intersection %zu triangle pairs repaired (%zu left), %zu faces retriangulated\n",
+               s.crust_self_intersections_found - s.crust_self_intersections_left,
+               s.crust_self_intersections_left, s.crust_faces_retriangulated);
   for (const std::string& l : practical_part_report(s, o)) std::fprintf(out, "%s\n", l.c_str());
   std::fprintf(out, "closed 2-manifold %s, oriented %s, genus %ld, %zu component(s)\n",
                t.closed() && t.manifold() ? "yes" : "NO", t.oriented() ? "yes" : "NO",

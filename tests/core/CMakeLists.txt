@@ -9,6 +9,7 @@ powercrust_add_test(core_tests
   test_sharp_corners.cpp
   test_stray_pieces.cpp
   test_valid_solid.cpp
+  test_self_intersection_repair.cpp
   test_thread_count.cpp)
 target_link_libraries(core_tests PRIVATE powercrust_test_support PowerCrust::core)
 

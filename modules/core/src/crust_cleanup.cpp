@@ -100,19 +100,6 @@ Crust relabel(const Crust& crust, const std::vector<Index>& representative,
   return out;
 }
 
-// Keeps the vertices still used, renumbered in order of first use.
-void compact_vertices(Crust& crust) {
-  std::vector<std::int64_t> renumber(crust.vertices.size(), -1);
-  std::vector<Point> kept;
-  for (Index& v : crust.faces.indices) {
-    if (renumber[v] < 0) {
-      renumber[v] = static_cast<std::int64_t>(kept.size());
-      kept.push_back(crust.vertices[v]);
-    }
-    v = static_cast<Index>(renumber[v]);
-  }
-  crust.vertices = std::move(kept);
-}
 
 std::vector<Index> short_edge_clusters(const Crust& crust, double tolerance) {
   UnionFind uf(crust.vertices.size());
@@ -146,6 +133,19 @@ void move_to_cluster_centres(const std::vector<Point>& before,
 }
 
 }  // namespace
+
+void compact_vertices(Crust& crust) {
+  std::vector<std::int64_t> renumber(crust.vertices.size(), -1);
+  std::vector<Point> kept;
+  for (Index& v : crust.faces.indices) {
+    if (renumber[v] < 0) {
+      renumber[v] = static_cast<std::int64_t>(kept.size());
+      kept.push_back(crust.vertices[v]);
+    }
+    v = static_cast<Index>(renumber[v]);
+  }
+  crust.vertices = std::move(kept);
+}
 
 // The unwelded crust is a manifold by construction. A cluster whose welding
 // would make an edge or vertex singular is left unwelded, and the pass is

@@ -17,6 +17,7 @@
 #include "internal/power_diagram.h"
 #include "internal/power_shape.h"
 #include "internal/prepared_samples.h"
+#include "internal/self_intersection_repair.h"
 #include "internal/small_handle_removal.h"
 #include "internal/stray_pieces.h"
 #include "internal/thin_handle_removal.h"
@@ -134,7 +135,7 @@ constexpr double kTouchingGap = 0.01;
 
 // The second half of Phase::Crust (extract_crust reports 0 to 0.5), with a
 // report between steps so that a cancel is seen.
-void clean_crust(double tolerance, Result& r, const ProgressCallback& report) {
+void clean_crust(double tolerance, bool repair, Result& r, const ProgressCallback& report) {
   internal::CleanupCounts counts;
   internal::weld_short_edges(r.crust, tolerance, counts);
   report(Phase::Crust, 0.7);
@@ -143,7 +144,12 @@ void clean_crust(double tolerance, Result& r, const ProgressCallback& report) {
   internal::split_non_manifold_vertices(r.crust, counts);
   report(Phase::Crust, 0.9);
   internal::separate_touching_vertices(r.crust, kTouchingGap * tolerance, counts, report);
+  const internal::EmbeddingCounts embedding =
+      repair ? internal::make_crust_embedded(r.crust, report) : internal::EmbeddingCounts{};
   report(Phase::Crust, 1.0);
+  r.stats.crust_self_intersections_found = embedding.pairs_found;
+  r.stats.crust_self_intersections_left = embedding.pairs_left;
+  r.stats.crust_faces_retriangulated = embedding.faces_retriangulated;
   r.stats.crust_vertices_separated = counts.vertices_separated;
   r.stats.crust_vertices_welded = counts.vertices_welded + counts.vertices_dissolved;
   r.stats.degenerate_faces_dropped += counts.faces_dropped;
@@ -275,7 +281,8 @@ Result reconstruct(const std::vector<Point>& points, const Options& options,
   r.crust = internal::extract_crust(diagram, balls.labels, hole_filter(poles, balls, options),
                                     r.stats.degenerate_faces_dropped, r.stats.faces_omitted_holes,
                                     report);
-  clean_crust(options.weld_tolerance * prepared.bounds.diagonal().norm(), r, report);
+  clean_crust(options.weld_tolerance * prepared.bounds.diagonal().norm(),
+              options.repair_self_intersections, r, report);
   r.power_shape = internal::extract_power_shape(diagram, balls.labels, report);
   map_balls_to_poles(balls, r);
   r.samples = std::move(prepared.samples);

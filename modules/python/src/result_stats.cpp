@@ -23,7 +23,9 @@ py::dict ResultObject::stats() const {
   POWERCRUST_STAT(poles_unstable) POWERCRUST_STAT(poles_redundant) POWERCRUST_STAT(crust_vertices)
   POWERCRUST_STAT(crust_faces) POWERCRUST_STAT(degenerate_faces_dropped)
   POWERCRUST_STAT(crust_vertices_welded) POWERCRUST_STAT(non_manifold_vertices_split)
-  POWERCRUST_STAT(crust_vertices_separated) POWERCRUST_STAT(power_shape_vertices)
+  POWERCRUST_STAT(crust_vertices_separated) POWERCRUST_STAT(crust_self_intersections_found)
+  POWERCRUST_STAT(crust_self_intersections_left) POWERCRUST_STAT(crust_faces_retriangulated)
+  POWERCRUST_STAT(power_shape_vertices)
   POWERCRUST_STAT(power_shape_triangles) POWERCRUST_STAT(power_shape_edges)
 #undef POWERCRUST_STAT
   return d;

@@ -134,6 +134,16 @@ struct Options {
   // triangle pairs 474 at 1e-7, 0 at 1e-5, 7 at 1e-4. Range [0, 1e-3].
   double weld_tolerance = 1e-5;
 
+  // The crust as written out (float coordinates, each polygon fanned from
+  // the corner whose fan has the best worst triangle) is checked for
+  // triangles that cross, touch other than along shared edges and vertices,
+  // or have no area (exact predicates, CGAL Polygon Mesh Processing). Where
+  // any do, CGAL's local repair (remove_self_intersections, genus kept)
+  // replaces the faces around them, first on the double coordinates, then
+  // on the floats; the polygons it touched become triangles. Costs about one
+  // power diagram's time on large scans. false = the crust as extracted.
+  bool repair_self_intersections = true;
+
   // Worker threads (oneTBB); 0 = all hardware threads. The noise handling
   // (CGAL's point-set processing) and the per-cell and per-sample passes of
   // the poles step run in parallel; the result is the same for any number.

@@ -102,6 +102,12 @@ struct Statistics {
   // Vertices moved apart (by 1e-2 of the weld tolerance) because another
   // sheet of the crust had a vertex at the same point.
   std::size_t crust_vertices_separated = 0;
+  // Triangle pairs of the crust as written (float coordinates, each polygon
+  // fanned) that crossed, touched or had no area, before CGAL's repair, and
+  // after it (0 unless it failed); the polygons it replaced by triangles.
+  std::size_t crust_self_intersections_found = 0;
+  std::size_t crust_self_intersections_left = 0;
+  std::size_t crust_faces_retriangulated = 0;
   std::size_t power_shape_vertices = 0;
   std::size_t power_shape_triangles = 0;
   std::size_t power_shape_edges = 0;

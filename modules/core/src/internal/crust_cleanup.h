@@ -35,6 +35,9 @@ void dissolve_two_face_vertices(Crust& crust, CleanupCounts& counts,
 // vertex (OpenMesh's import policy), so the crust is a 2-manifold.
 void split_non_manifold_vertices(Crust& crust, CleanupCounts& counts);
 
+// Keeps the vertices some face uses, renumbered in order of first use.
+void compact_vertices(Crust& crust);
+
 // Where two sheets of the crust touch at a point (the copies of a split
 // vertex, or power vertices of two cells that coincide but share no edge),
 // distinct vertices less than gap apart would make faces of the two sheets

@@ -96,6 +96,8 @@ class PowerCrust : public pcl::SurfaceReconstruction<PointInT> {
   double getMinComponentVolume() const { return options_.min_component_volume; }
   void setKeepVoids(bool keep) { options_.keep_voids = keep; }
   bool getKeepVoids() const { return options_.keep_voids; }
+  void setRepairSelfIntersections(bool repair) { options_.repair_self_intersections = repair; }
+  bool getRepairSelfIntersections() const { return options_.repair_self_intersections; }
   void setNumberOfThreads(unsigned threads) { options_.threads = threads; }
   unsigned getNumberOfThreads() const { return options_.threads; }
   // Called as the library advances (powercrust/progress.h). To cancel a run

@@ -1,0 +1,306 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The last step of the crust: make the surface as written out embedded.
+// In exact arithmetic the boundary of a union of power cells cannot cross
+// itself; rounded power vertices, welded clusters and the float coordinates
+// of the output formats can make nearly flat or nearly touching faces do
+// so. The test runs on exactly what is written (float coordinates, the fan
+// triangulation of each polygon) with exact predicates.
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <set>
+#include <vector>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+
+#include "internal/crust_cleanup.h"
+#include "internal/self_intersection_repair.h"
+
+namespace powercrust::internal {
+namespace {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P3 = K::Point_3;
+using Mesh = CGAL::Surface_mesh<P3>;
+using Face = Mesh::Face_index;
+using Halfedge = Mesh::Halfedge_index;
+using VertexIndex = Mesh::Vertex_index;
+using PolygonMap = Mesh::Property_map<Face, std::int64_t>;
+
+// Float, when every coordinate fits; the doubles otherwise. (The float
+// goes through memory: GCC 12 at -O3 was seen to drop the round trip.)
+double float_rounded(double x) {
+  volatile float f = static_cast<float>(x);
+  const double r = f;
+  return std::isfinite(r) ? r : x;
+}
+
+Point as_written(const Point& p) {
+  return {float_rounded(p.x()), float_rounded(p.y()), float_rounded(p.z())};
+}
+
+P3 as_written(const P3& p) {
+  return {float_rounded(p.x()), float_rounded(p.y()), float_rounded(p.z())};
+}
+
+// Twice the area over the squared longest edge: 0 for a flat triangle.
+double shape_quality(const Point& a, const Point& b, const Point& c) {
+  const double longest =
+      std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+  return longest > 0 ? (b - a).cross(c - a).norm() / longest : 0.0;
+}
+
+// The corner whose fan has the best worst triangle: a polygon with several
+// corners on one straight side fans into slivers from its other corners.
+std::uint32_t best_fan_corner(const std::vector<Point>& p, const Index* c, std::uint32_t n) {
+  std::uint32_t best = 0;
+  double best_quality = -1;
+  for (std::uint32_t s = 0; s < n && n > 3; ++s) {
+    double worst = INFINITY;
+    for (std::uint32_t k = 1; k + 1 < n; ++k)
+      worst = std::min(worst, shape_quality(p[c[s]], p[c[(s + k) % n]], p[c[(s + k + 1) % n]]));
+    if (worst > best_quality) best_quality = worst, best = s;
+  }
+  return best;
+}
+
+// Splits off the fan triangles (apex, v_k, v_k+1), apex = target(to_apex).
+void fan_face(Mesh& mesh, Halfedge to_apex, std::uint32_t degree, std::int64_t polygon,
+              PolygonMap& polygon_of) {
+  for (std::uint32_t k = 0; k + 3 < degree; ++k) {
+    const Halfedge h = CGAL::Euler::split_face(to_apex, mesh.next(mesh.next(to_apex)), mesh);
+    polygon_of[mesh.face(h)] = polygon_of[mesh.face(mesh.opposite(h))] = polygon;
+  }
+}
+
+// Each polygon starts at its best fan corner, as written out.
+void rotate_to_fan_corners(Crust& crust) {
+  for (std::size_t f = 0; f < crust.faces.size(); ++f) {
+    Index* c = crust.faces.indices.data() + crust.faces.offsets[f];
+    const std::uint32_t n = crust.faces.degree(f);
+    std::rotate(c, c + best_fan_corner(crust.vertices, c, n), c + n);
+  }
+}
+
+// The crust as a triangle mesh, each triangle tagged with its polygon;
+// false if a polygon does not fit a manifold mesh (never for a cleaned
+// crust). All polygons go in before any is split: a fan diagonal may join
+// two corners that another polygon joins by an edge.
+bool build_mesh(const Crust& crust, Mesh& mesh, PolygonMap& polygon_of) {
+  for (const Point& v : crust.vertices) mesh.add_vertex(P3(v.x(), v.y(), v.z()));
+  std::vector<VertexIndex> corners;
+  std::vector<Face> faces;
+  for (std::size_t f = 0; f < crust.faces.size(); ++f) {
+    corners.clear();
+    for (const Index* c = crust.faces.begin(f); c != crust.faces.end(f); ++c)
+      corners.push_back(VertexIndex(*c));
+    const Face face = mesh.add_face(corners);
+    if (face == Mesh::null_face()) return false;
+    polygon_of[face] = static_cast<std::int64_t>(f);
+    faces.push_back(face);
+  }
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    // The halfedge into the polygon's first corner, its fan's apex.
+    Halfedge to_apex = mesh.halfedge(faces[f]);
+    while (mesh.target(to_apex) != VertexIndex(*crust.faces.begin(f))) to_apex = mesh.next(to_apex);
+    fan_face(mesh, to_apex, crust.faces.degree(f), static_cast<std::int64_t>(f), polygon_of);
+  }
+  return true;
+}
+
+std::vector<std::pair<Face, Face>> bad_pairs(const Mesh& mesh) {
+  std::vector<std::pair<Face, Face>> pairs;
+  PMP::self_intersections<CGAL::Parallel_if_available_tag>(mesh, std::back_inserter(pairs));
+  return pairs;
+}
+
+// The faces of the pairs and those up to rings faces away (by edges).
+std::set<Face> region_around(const Mesh& mesh, const std::vector<std::pair<Face, Face>>& pairs,
+                             int rings) {
+  std::set<Face> region;
+  std::vector<Face> front;
+  for (const auto& [a, b] : pairs)
+    for (Face f : {a, b})
+      if (region.insert(f).second) front.push_back(f);
+  for (int r = 0; r < rings; ++r) {
+    std::vector<Face> next;
+    for (Face f : front)
+      for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+        const Face g = mesh.face(mesh.opposite(h));
+        if (g != Mesh::null_face() && region.insert(g).second) next.push_back(g);
+      }
+    front = std::move(next);
+  }
+  return region;
+}
+
+void round_to_float(Mesh& mesh) {
+  for (VertexIndex v : mesh.vertices()) mesh.point(v) = as_written(mesh.point(v));
+}
+
+// A few rounds, while they help: a repair can leave a crossing next to
+// its region, and rounding its new vertices to float can make one.
+void repair_rounds(Mesh& mesh, std::vector<std::pair<Face, Face>>& pairs) {
+  for (int round = 0, stalled = 0; round < 6 && stalled < 2 && !pairs.empty(); ++round) {
+    const std::set<Face> region = region_around(mesh, pairs, 2 + 2 * round);
+    PMP::experimental::remove_self_intersections(region, mesh,
+                                                 CGAL::parameters::preserve_genus(true));
+    round_to_float(mesh);
+    const std::size_t before = pairs.size();
+    pairs = bad_pairs(mesh);
+    stalled = pairs.size() >= before ? stalled + 1 : 0;
+  }
+}
+
+// The float mesh is checked first; most crusts pass. Otherwise the repair
+// runs on the doubles around the pairs found (in floats it often fails:
+// features a few float steps long have no room), then on the floats for
+// what rounding made.
+EmbeddingCounts repair(Mesh& mesh) {
+  EmbeddingCounts counts;
+  std::vector<P3> doubles(mesh.points().begin(), mesh.points().end());
+  round_to_float(mesh);
+  std::vector<std::pair<Face, Face>> pairs = bad_pairs(mesh);
+  counts.pairs_found = pairs.size();
+  if (pairs.empty()) return counts;
+  for (VertexIndex v : mesh.vertices()) mesh.point(v) = doubles[v];
+  PMP::experimental::remove_self_intersections(region_around(mesh, pairs, 2), mesh,
+                                               CGAL::parameters::preserve_genus(true));
+  round_to_float(mesh);
+  pairs = bad_pairs(mesh);
+  repair_rounds(mesh, pairs);
+  counts.pairs_left = pairs.size();
+  return counts;
+}
+
+std::array<Index, 3> triangle_corners(const Mesh& mesh, Face f) {
+  const Halfedge h = mesh.halfedge(f);
+  return {Index(mesh.target(mesh.prev(h))), Index(mesh.target(h)),
+          Index(mesh.target(mesh.next(h)))};
+}
+
+// Faces the repair made get the poles of a face next to them.
+void tag_new_faces(const Mesh& mesh, PolygonMap& polygon_of) {
+  std::deque<Face> untagged;
+  for (Face f : mesh.faces())
+    if (polygon_of[f] < 0) untagged.push_back(f);
+  for (std::size_t stall = 0; !untagged.empty() && stall <= untagged.size(); ++stall) {
+    const Face f = untagged.front();
+    untagged.pop_front();
+    for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+      const Face g = mesh.face(mesh.opposite(h));
+      if (g != Mesh::null_face() && polygon_of[g] >= 0) polygon_of[f] = polygon_of[g];
+    }
+    if (polygon_of[f] >= 0) stall = 0;
+    else untagged.push_back(f);
+  }
+}
+
+// Each polygon's fan triangles as built: polygon p has faces
+// [first[p], first[p + 1]) of face and corners.
+struct Fans {
+  std::vector<std::uint32_t> first;
+  std::vector<Face> face;
+  std::vector<std::array<Index, 3>> corners;
+};
+
+Fans record_fans(const Mesh& mesh, const PolygonMap& polygon_of, std::size_t polygons) {
+  Fans fans;
+  fans.first.assign(polygons + 1, 0);
+  for (Face f : mesh.faces()) ++fans.first[polygon_of[f] + 1];
+  for (std::size_t p = 0; p < polygons; ++p) fans.first[p + 1] += fans.first[p];
+  std::vector<std::uint32_t> next(fans.first.begin(), fans.first.end() - 1);
+  fans.face.resize(fans.first.back());
+  fans.corners.resize(fans.first.back());
+  for (Face f : mesh.faces()) {
+    const std::uint32_t slot = next[polygon_of[f]]++;
+    fans.face[slot] = f;
+    fans.corners[slot] = triangle_corners(mesh, f);
+  }
+  return fans;
+}
+
+bool same_triangle(std::array<Index, 3> a, const std::array<Index, 3>& b) {
+  for (int r = 0; r < 3; ++r, std::rotate(a.begin(), a.begin() + 1, a.end()))
+    if (a == b) return true;
+  return false;
+}
+
+// Per polygon: its fan is still in the mesh, on vertices the repair left
+// where they were.
+std::vector<std::uint8_t> whole_polygons(const Crust& before, const Mesh& mesh,
+                                         const Fans& fans) {
+  std::vector<std::uint8_t> moved(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), 1);
+  for (VertexIndex v : mesh.vertices())
+    if (std::size_t(v) < before.vertices.size()) {
+      const Point p = as_written(before.vertices[v]);
+      moved[v] = mesh.point(v) != P3(p.x(), p.y(), p.z());
+    }
+  std::vector<std::uint8_t> whole(before.faces.size(), 1);
+  for (std::size_t p = 0; p < before.faces.size(); ++p) {
+    for (std::uint32_t t = fans.first[p]; t < fans.first[p + 1] && whole[p]; ++t) {
+      const Face f = fans.face[t];
+      whole[p] = !mesh.is_removed(f) && same_triangle(triangle_corners(mesh, f), fans.corners[t]);
+    }
+    for (const Index* c = before.faces.begin(p); c != before.faces.end(p) && whole[p]; ++c)
+      whole[p] = !moved[*c];
+  }
+  return whole;
+}
+
+// Polygons untouched by the repair are kept whole; every other face of the
+// mesh is written as a triangle with the poles of its polygon (or, if the
+// repair made it, of a face next to it).
+Crust crust_from_mesh(const Crust& before, const Mesh& mesh, PolygonMap& polygon_of,
+                      const Fans& fans, EmbeddingCounts& counts) {
+  const std::vector<std::uint8_t> whole = whole_polygons(before, mesh, fans);
+  std::vector<std::uint8_t> in_whole(mesh.number_of_faces() + mesh.number_of_removed_faces(), 0);
+  Crust out;
+  for (VertexIndex v : mesh.vertices()) {
+    if (out.vertices.size() <= std::size_t(v)) out.vertices.resize(std::size_t(v) + 1);
+    out.vertices[v] = Point(mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z());
+  }
+  for (std::size_t p = 0; p < before.faces.size(); ++p) {
+    counts.faces_retriangulated += !whole[p];
+    if (!whole[p]) continue;
+    for (std::uint32_t t = fans.first[p]; t < fans.first[p + 1]; ++t) in_whole[fans.face[t]] = 1;
+    out.faces.add(before.faces.begin(p), before.faces.end(p));
+    out.inner_pole.push_back(before.inner_pole[p]);
+    out.outer_pole.push_back(before.outer_pole[p]);
+  }
+  tag_new_faces(mesh, polygon_of);
+  for (Face f : mesh.faces()) {
+    if (in_whole[f]) continue;
+    const auto t = triangle_corners(mesh, f);
+    out.faces.add(t.data(), t.data() + 3);
+    out.inner_pole.push_back(before.inner_pole[polygon_of[f]]);
+    out.outer_pole.push_back(before.outer_pole[polygon_of[f]]);
+  }
+  compact_vertices(out);
+  return out;
+}
+
+}  // namespace
+
+EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progress) {
+  rotate_to_fan_corners(crust);
+  Mesh mesh;
+  PolygonMap polygon_of = mesh.add_property_map<Face, std::int64_t>("f:polygon", -1).first;
+  if (!build_mesh(crust, mesh, polygon_of)) return {};
+  const Fans fans = record_fans(mesh, polygon_of, crust.faces.size());
+  if (progress) progress(Phase::Crust, 0.995);
+  EmbeddingCounts counts = repair(mesh);
+  if (counts.pairs_found == 0) {  // the polygons stand as they are, as written
+    for (Point& v : crust.vertices) v = as_written(v);
+    return counts;
+  }
+  crust = crust_from_mesh(crust, mesh, polygon_of, fans, counts);
+  return counts;
+}
+
+}  // namespace powercrust::internal

@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The crust as written out is embedded even where the extracted power crust
+// is not: a noisy sphere at the defaults makes crossing and touching
+// triangles (rounded power vertices, welded clusters, float coordinates).
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "powercrust/reconstruct.h"
+#include "powercrust/surface_check.h"
+#include "self_intersections.h"
+#include "shapes.h"
+
+namespace powercrust::test {
+namespace {
+
+std::vector<Point> noisy_sphere(double sigma_of_diagonal, unsigned seed) {
+  std::vector<Point> pts = sphere().sample(20000, Density::Uniform, seed);
+  Eigen::AlignedBox3d box;
+  for (const Point& p : pts) box.extend(p);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0, sigma_of_diagonal * box.diagonal().norm());
+  for (Point& p : pts) p += Point(g(rng), g(rng), g(rng));
+  return pts;
+}
+
+bool float_representable(const Point& p) {
+  return p.cast<float>().cast<double>() == p;
+}
+
+TEST(SelfIntersectionRepair, NoisySphereComesOutEmbedded) {
+  const std::vector<Point> pts = noisy_sphere(0.01, 4321);
+  Options raw;
+  raw.repair_self_intersections = false;
+  const Result before = reconstruct(pts, raw);
+  ASSERT_GT(self_intersections(before.crust).pairs, 0u)
+      << "the input must make crossings for this test to mean anything";
+
+  const Result r = reconstruct(pts);
+  const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
+  EXPECT_TRUE(t.closed_oriented_manifold());
+  const SelfIntersectionCount si = self_intersections(r.crust);
+  EXPECT_EQ(si.pairs, 0u);
+  EXPECT_EQ(si.degenerate, 0u);
+  EXPECT_EQ(si.not_added, 0u);
+  EXPECT_GT(r.stats.crust_self_intersections_found, 0u);
+  EXPECT_EQ(r.stats.crust_self_intersections_left, 0u);
+  // What the float formats write is what was checked.
+  for (const Point& v : r.crust.vertices) ASSERT_TRUE(float_representable(v)) << v.transpose();
+  // The repair is local: it keeps the topology and nearly every polygon.
+  const SurfaceTopology t0 = check_surface(before.crust.faces, before.crust.vertices.size());
+  EXPECT_EQ(t.genus(), t0.genus());
+  EXPECT_EQ(t.components, t0.components);
+  EXPECT_LT(r.stats.crust_faces_retriangulated, before.crust.faces.size() / 20);
+}
+
+}  // namespace
+}  // namespace powercrust::test
