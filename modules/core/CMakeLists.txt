@@ -15,6 +15,7 @@ powercrust_module_library(core
   src/sharp_corners.cpp
   src/crust_extraction.cpp
   src/crust_cleanup.cpp
+  src/triangle_intersections.cpp
   src/self_intersection_repair.cpp
   src/intentional_holes.cpp
   src/offset_surface.cpp

@@ -45,8 +45,8 @@ TEST(SelfIntersectionRepair, NoisySphereLosesMostCrossingsAndKeepsItsTopology) {
   const SelfIntersectionCount si = self_intersections(r.crust);
   EXPECT_EQ(si.pairs + si.degenerate, r.stats.crust_self_intersections_left);
   EXPECT_EQ(si.not_added, 0u);
-  // Not yet 0 here (54 of the pairs found are left, measured 2026-12-17):
-  // the repair must clear at least three quarters of them.
+  // Not yet 0 here (CGAL's repair gives up on some): it must clear at
+  // least three quarters of the pairs found.
   EXPECT_GT(r.stats.crust_self_intersections_found, 0u);
   EXPECT_LT(4 * r.stats.crust_self_intersections_left, r.stats.crust_self_intersections_found)
       << r.stats.crust_self_intersections_left << " of " << r.stats.crust_self_intersections_found

@@ -41,6 +41,18 @@ SelfIntersectionCount self_intersections(const TriangleMesh& in) {
   return count;
 }
 
+TriangleMesh manifold_part(const TriangleMesh& in) {
+  TriangleMesh out{in.vertices, {}};
+  Mesh mesh;
+  std::vector<Mesh::Vertex_index> vertex;
+  for (const Point& p : in.vertices) vertex.push_back(mesh.add_vertex({p.x(), p.y(), p.z()}));
+  for (const auto& t : in.triangles)
+    if (!CGAL::collinear(mesh.point(vertex[t[0]]), mesh.point(vertex[t[1]]), mesh.point(vertex[t[2]])) &&
+        mesh.add_face(vertex[t[0]], vertex[t[1]], vertex[t[2]]) != Mesh::null_face())
+      out.triangles.push_back(t);
+  return out;
+}
+
 SelfIntersectionCount self_intersections(const Crust& crust) {
   return self_intersections(triangulate(crust));
 }

@@ -28,4 +28,8 @@ SelfIntersectionCount self_intersections(const TriangleMesh& mesh);
 // The crust as written out: every polygon fanned from its first corner.
 SelfIntersectionCount self_intersections(const Crust& crust);
 
+// The triangles, in order, that a Surface_mesh takes (with an area, and
+// each keeping it manifold): where self_intersections() looks.
+TriangleMesh manifold_part(const TriangleMesh& mesh);
+
 }  // namespace powercrust::test

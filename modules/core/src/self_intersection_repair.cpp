@@ -13,12 +13,13 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
 #include "internal/crust_cleanup.h"
+#include "internal/parallel_blocks.h"
 #include "internal/self_intersection_repair.h"
+#include "internal/triangle_intersections.h"
 
 namespace powercrust::internal {
 namespace {
@@ -40,13 +41,27 @@ double float_rounded(double x) {
   return std::isfinite(r) ? r : x;
 }
 
-Point as_written(const Point& p) {
-  return {float_rounded(p.x()), float_rounded(p.y()), float_rounded(p.z())};
-}
+// The coordinates as the output formats hold them: float, unless float
+// would crush the shape (a float step above 1e-6 of its diagonal, as far
+// from the origin); then the doubles stay, and so does this check on them.
+class Written {
+ public:
+  explicit Written(const std::vector<Point>& vertices) {
+    Eigen::AlignedBox3d box;
+    for (const Point& v : vertices) box.extend(v);
+    const double far = std::max(box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff());
+    floats_ = !box.isEmpty() && std::ldexp(far, -23) <= 1e-6 * box.diagonal().norm();
+  }
+  Point operator()(const Point& p) const {
+    return floats_ ? Point(float_rounded(p.x()), float_rounded(p.y()), float_rounded(p.z())) : p;
+  }
+  P3 operator()(const P3& p) const {
+    return floats_ ? P3(float_rounded(p.x()), float_rounded(p.y()), float_rounded(p.z())) : p;
+  }
 
-P3 as_written(const P3& p) {
-  return {float_rounded(p.x()), float_rounded(p.y()), float_rounded(p.z())};
-}
+ private:
+  bool floats_ = true;
+};
 
 // Twice the area over the squared longest edge: 0 for a flat triangle.
 double shape_quality(const Point& a, const Point& b, const Point& c) {
@@ -80,11 +95,11 @@ void fan_face(Mesh& mesh, Halfedge to_apex, std::uint32_t degree, std::int64_t p
 
 // Each polygon starts at its best fan corner, as written out.
 void rotate_to_fan_corners(Crust& crust) {
-  for (std::size_t f = 0; f < crust.faces.size(); ++f) {
+  parallel_range(0, crust.faces.size(), [&](std::size_t f) {
     Index* c = crust.faces.indices.data() + crust.faces.offsets[f];
     const std::uint32_t n = crust.faces.degree(f);
     std::rotate(c, c + best_fan_corner(crust.vertices, c, n), c + n);
-  }
+  });
 }
 
 // The crust as a triangle mesh, each triangle tagged with its polygon;
@@ -113,20 +128,85 @@ bool build_mesh(const Crust& crust, Mesh& mesh, PolygonMap& polygon_of) {
   return true;
 }
 
-std::vector<std::pair<Face, Face>> bad_pairs(const Mesh& mesh) {
+// The mesh's corners and points as they stand, to tell afterwards which
+// triangles a repair changed.
+struct MeshSnapshot {
+  std::vector<P3> points;
+  std::vector<std::array<VertexIndex, 3>> corners;  // per face slot
+};
+
+std::array<VertexIndex, 3> corners_of(const Mesh& mesh, Face f) {
+  const Halfedge h = mesh.halfedge(f);
+  return {mesh.source(h), mesh.target(h), mesh.target(mesh.next(h))};
+}
+
+MeshSnapshot snapshot(const Mesh& mesh) {
+  MeshSnapshot s{{mesh.points().begin(), mesh.points().end()}, {}};
+  s.corners.resize(mesh.number_of_faces() + mesh.number_of_removed_faces());
+  for (Face f : mesh.faces()) s.corners[f] = corners_of(mesh, f);
+  return s;
+}
+
+bool unchanged(const Mesh& mesh, Face f, const MeshSnapshot& before) {
+  if (std::size_t(f) >= before.corners.size() || before.corners[f] != corners_of(mesh, f)) return false;
+  for (VertexIndex v : before.corners[f])
+    if (std::size_t(v) >= before.points.size() || mesh.point(v) != before.points[v]) return false;
+  return true;
+}
+
+// The pairs of the mesh's triangles that cross or touch, found among the
+// triangles changed since `before` and the suspects (all other pairs were
+// clean then).
+std::vector<std::pair<Face, Face>> bad_pairs(const Mesh& mesh, const MeshSnapshot& before,
+                                             const std::vector<Face>& suspects) {
+  std::vector<Point> points;
+  points.reserve(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
+  for (const P3& p : mesh.points()) points.emplace_back(p.x(), p.y(), p.z());
+  std::vector<Face> faces;
+  std::vector<std::array<Index, 3>> triangles;
+  std::vector<std::uint8_t> suspect(mesh.number_of_faces() + mesh.number_of_removed_faces(), 0);
+  for (Face f : suspects) suspect[f] = 1;
+  std::vector<std::uint8_t> focus;
+  for (Face f : mesh.faces()) {
+    faces.push_back(f);
+    const auto c = corners_of(mesh, f);
+    triangles.push_back({Index(c[0]), Index(c[1]), Index(c[2])});
+    focus.push_back(suspect[f] || !unchanged(mesh, f, before));
+  }
   std::vector<std::pair<Face, Face>> pairs;
-  PMP::self_intersections<CGAL::Parallel_if_available_tag>(mesh, std::back_inserter(pairs));
+  for (const auto& [a, b] : find_triangle_intersections(points, triangles, &focus))
+    pairs.emplace_back(faces[a], faces[b]);
   return pairs;
 }
 
-// The faces of the pairs and those up to rings faces away (by edges).
-std::set<Face> region_around(const Mesh& mesh, const std::vector<std::pair<Face, Face>>& pairs,
-                             int rings) {
-  std::set<Face> region;
-  std::vector<Face> front;
+// The polygons of the crust, as written, with a triangle that crosses or
+// touches another; the number of such pairs.
+std::vector<std::int64_t> polygons_not_embedded(const Crust& crust, const Written& as_written,
+                                                std::size_t& pairs_found) {
+  std::vector<Point> points(crust.vertices.size());
+  parallel_range(0, points.size(), [&](std::size_t v) { points[v] = as_written(crust.vertices[v]); });
+  std::vector<std::array<Index, 3>> triangles;
+  std::vector<std::int64_t> polygon_of;
+  for (std::size_t f = 0; f < crust.faces.size(); ++f) {
+    const Index* c = crust.faces.begin(f);
+    for (std::uint32_t k = 1; k + 1 < crust.faces.degree(f); ++k) {
+      triangles.push_back({c[0], c[k], c[k + 1]});
+      polygon_of.push_back(std::int64_t(f));
+    }
+  }
+  std::vector<std::int64_t> polygons;
+  const std::vector<TriangleIndexPair> pairs = find_triangle_intersections(points, triangles);
+  pairs_found = pairs.size();
   for (const auto& [a, b] : pairs)
-    for (Face f : {a, b})
-      if (region.insert(f).second) front.push_back(f);
+    polygons.push_back(polygon_of[a]), polygons.push_back(polygon_of[b]);
+  std::sort(polygons.begin(), polygons.end());
+  polygons.erase(std::unique(polygons.begin(), polygons.end()), polygons.end());
+  return polygons;
+}
+
+// The faces given and those up to rings faces away (by edges).
+std::set<Face> region_around(const Mesh& mesh, std::vector<Face> front, int rings) {
+  std::set<Face> region(front.begin(), front.end());
   for (int r = 0; r < rings; ++r) {
     std::vector<Face> next;
     for (Face f : front)
@@ -139,41 +219,45 @@ std::set<Face> region_around(const Mesh& mesh, const std::vector<std::pair<Face,
   return region;
 }
 
-void round_to_float(Mesh& mesh) {
+std::vector<Face> faces_of(const std::vector<std::pair<Face, Face>>& pairs) {
+  std::vector<Face> faces;
+  for (const auto& [a, b] : pairs) faces.push_back(a), faces.push_back(b);
+  return faces;
+}
+
+void round_as_written(Mesh& mesh, const Written& as_written) {
   for (VertexIndex v : mesh.vertices()) mesh.point(v) = as_written(mesh.point(v));
 }
 
-// A few rounds, while they help: a repair can leave a crossing next to
-// its region, and rounding its new vertices to float can make one.
-void repair_rounds(Mesh& mesh, std::vector<std::pair<Face, Face>>& pairs) {
-  for (int round = 0, stalled = 0; round < 6 && stalled < 2 && !pairs.empty(); ++round) {
-    const std::set<Face> region = region_around(mesh, pairs, 2 + 2 * round);
-    PMP::experimental::remove_self_intersections(region, mesh,
-                                                 CGAL::parameters::preserve_genus(true));
-    round_to_float(mesh);
-    const std::size_t before = pairs.size();
-    pairs = bad_pairs(mesh);
-    stalled = pairs.size() >= before ? stalled + 1 : 0;
-  }
+// One pass of CGAL's repair around the faces, then back to float; the
+// pairs left, found among the triangles the pass changed.
+std::vector<std::pair<Face, Face>> repair_pass(Mesh& mesh, const std::vector<Face>& faces, int rings,
+                                               const MeshSnapshot& before, const Written& as_written) {
+  // Three growth steps, not CGAL's default 7: on Berger's daratech steps
+  // 4-7 took 26 s a pass and cleared no more pairs; with two, a noisy
+  // sphere keeps 124 of 312 pairs.
+  PMP::experimental::remove_self_intersections(
+      region_around(mesh, faces, rings), mesh,
+      CGAL::parameters::preserve_genus(true).number_of_iterations(3));
+  round_as_written(mesh, as_written);
+  return bad_pairs(mesh, before, faces);
 }
 
-// The float mesh is checked first; most crusts pass. Otherwise the repair
-// runs on the doubles around the pairs found (in floats it often fails:
-// features a few float steps long have no room), then on the floats for
-// what rounding made.
-EmbeddingCounts repair(Mesh& mesh) {
+// The first pass runs on the doubles (in floats it often fails: features
+// a few float steps long have no room); then a few passes on the floats
+// for what rounding made, on wider regions, while they help.
+EmbeddingCounts repair(Mesh& mesh, const std::vector<Face>& bad_faces, std::size_t pairs_found,
+                       const Written& as_written) {
   EmbeddingCounts counts;
-  std::vector<P3> doubles(mesh.points().begin(), mesh.points().end());
-  round_to_float(mesh);
-  std::vector<std::pair<Face, Face>> pairs = bad_pairs(mesh);
-  counts.pairs_found = pairs.size();
-  if (pairs.empty()) return counts;
-  for (VertexIndex v : mesh.vertices()) mesh.point(v) = doubles[v];
-  PMP::experimental::remove_self_intersections(region_around(mesh, pairs, 2), mesh,
-                                               CGAL::parameters::preserve_genus(true));
-  round_to_float(mesh);
-  pairs = bad_pairs(mesh);
-  repair_rounds(mesh, pairs);
+  counts.pairs_found = pairs_found;
+  MeshSnapshot before = snapshot(mesh);
+  for (P3& p : before.points) p = as_written(p);
+  std::vector<std::pair<Face, Face>> pairs = repair_pass(mesh, bad_faces, 2, before, as_written);
+  for (int round = 0, stalled = 0; round < 6 && stalled < 2 && !pairs.empty(); ++round) {
+    const std::size_t left = pairs.size();
+    pairs = repair_pass(mesh, faces_of(pairs), 2 + 2 * round, snapshot(mesh), as_written);
+    stalled = pairs.size() >= left ? stalled + 1 : 0;
+  }
   counts.pairs_left = pairs.size();
   return counts;
 }
@@ -233,8 +317,8 @@ bool same_triangle(std::array<Index, 3> a, const std::array<Index, 3>& b) {
 
 // Per polygon: its fan is still in the mesh, on vertices the repair left
 // where they were.
-std::vector<std::uint8_t> whole_polygons(const Crust& before, const Mesh& mesh,
-                                         const Fans& fans) {
+std::vector<std::uint8_t> whole_polygons(const Crust& before, const Mesh& mesh, const Fans& fans,
+                                         const Written& as_written) {
   std::vector<std::uint8_t> moved(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), 1);
   for (VertexIndex v : mesh.vertices())
     if (std::size_t(v) < before.vertices.size()) {
@@ -257,8 +341,8 @@ std::vector<std::uint8_t> whole_polygons(const Crust& before, const Mesh& mesh,
 // mesh is written as a triangle with the poles of its polygon (or, if the
 // repair made it, of a face next to it).
 Crust crust_from_mesh(const Crust& before, const Mesh& mesh, PolygonMap& polygon_of,
-                      const Fans& fans, EmbeddingCounts& counts) {
-  const std::vector<std::uint8_t> whole = whole_polygons(before, mesh, fans);
+                      const Fans& fans, const Written& as_written, EmbeddingCounts& counts) {
+  const std::vector<std::uint8_t> whole = whole_polygons(before, mesh, fans, as_written);
   std::vector<std::uint8_t> in_whole(mesh.number_of_faces() + mesh.number_of_removed_faces(), 0);
   Crust out;
   for (VertexIndex v : mesh.vertices()) {
@@ -289,17 +373,29 @@ Crust crust_from_mesh(const Crust& before, const Mesh& mesh, PolygonMap& polygon
 
 EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progress) {
   rotate_to_fan_corners(crust);
+  const Written as_written(crust.vertices);
+  std::size_t pairs_found = 0;
+  const std::vector<std::int64_t> bad_polygons = polygons_not_embedded(crust, as_written, pairs_found);
+  if (bad_polygons.empty()) {  // the polygons stand as they are, as written
+    for (Point& v : crust.vertices) v = as_written(v);
+    return {};
+  }
+  // Crossings on more than 1 polygon in 50 are no local defect: CGAL's
+  // regions would grow over the whole crust. It is reported as it is.
+  if (bad_polygons.size() * 50 > crust.faces.size()) {
+    for (Point& v : crust.vertices) v = as_written(v);
+    return {pairs_found, pairs_found, 0};
+  }
+  if (progress) progress(Phase::Crust, 0.995);
   Mesh mesh;
   PolygonMap polygon_of = mesh.add_property_map<Face, std::int64_t>("f:polygon", -1).first;
   if (!build_mesh(crust, mesh, polygon_of)) return {};
   const Fans fans = record_fans(mesh, polygon_of, crust.faces.size());
-  if (progress) progress(Phase::Crust, 0.995);
-  EmbeddingCounts counts = repair(mesh);
-  if (counts.pairs_found == 0) {  // the polygons stand as they are, as written
-    for (Point& v : crust.vertices) v = as_written(v);
-    return counts;
-  }
-  crust = crust_from_mesh(crust, mesh, polygon_of, fans, counts);
+  std::vector<Face> bad_faces;
+  for (std::int64_t p : bad_polygons)
+    for (std::uint32_t t = fans.first[p]; t < fans.first[p + 1]; ++t) bad_faces.push_back(fans.face[t]);
+  EmbeddingCounts counts = repair(mesh, bad_faces, pairs_found, as_written);
+  crust = crust_from_mesh(crust, mesh, polygon_of, fans, as_written, counts);
   return counts;
 }
 

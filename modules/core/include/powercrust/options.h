@@ -137,11 +137,15 @@ struct Options {
   // The crust as written out (float coordinates, each polygon fanned from
   // the corner whose fan has the best worst triangle) is checked for
   // triangles that cross, touch other than along shared edges and vertices,
-  // or have no area (exact predicates, CGAL Polygon Mesh Processing). Where
-  // any do, CGAL's local repair (remove_self_intersections, genus kept)
-  // replaces the faces around them, first on the double coordinates, then
-  // on the floats; the polygons it touched become triangles. Costs about one
-  // power diagram's time on large scans. false = the crust as extracted.
+  // or have no area: exact predicates, a grid broad phase (the same pairs
+  // as CGAL Polygon Mesh Processing's self_intersections, about 3 times
+  // faster). Where any do, CGAL's local repair (remove_self_intersections,
+  // genus kept) replaces the faces around them, first on the double
+  // coordinates, then on the floats, each pass checked again against the
+  // rest; the polygons it touched become triangles. A crust with crossings
+  // on more than 1 polygon in 50 is left as it is (and counted). Where
+  // float would crush the shape (a float step above 1e-6 of the diagonal)
+  // the doubles are kept and checked. false = the crust as extracted.
   bool repair_self_intersections = true;
 
   // Worker threads (oneTBB); 0 = all hardware threads. The noise handling

@@ -1,0 +1,483 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Which triangles of a surface cross or touch, exactly. The broad phase is
+// a grid of cubes on several levels, level k of side h * 2^k: a triangle
+// belongs to the finest level whose side exceeds its box's extent, in the
+// cell of its box's low corner. Two boxes of that level or finer that
+// overlap then have their low corners in the same or neighbouring cells,
+// so each pair is looked at once, from one of the two cells.
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/intersections.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_sort.h>
+#endif
+
+#include "internal/parallel_blocks.h"
+#include "internal/triangle_intersections.h"
+
+namespace powercrust::internal {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P3 = K::Point_3;
+
+struct Box {
+  std::array<double, 3> lo, hi;
+  double extent() const { return std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}); }
+};
+
+// A box rounded outwards to float, for the broad phase's many overlap
+// tests: half the memory, in the order of the cells.
+struct FloatBox {
+  std::array<float, 3> lo, hi;
+  bool focus;  // pairs without a focus triangle are skipped
+  FloatBox(const Box& b, bool in_focus) : focus(in_focus) {
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = static_cast<float>(b.lo[k]), hi[k] = static_cast<float>(b.hi[k]);
+      if (lo[k] > b.lo[k]) lo[k] = std::nextafter(lo[k], -INFINITY);
+      if (hi[k] < b.hi[k]) hi[k] = std::nextafter(hi[k], INFINITY);
+    }
+  }
+};
+
+bool overlap(const FloatBox& a, const FloatBox& b) {
+  return a.lo[0] <= b.hi[0] && b.lo[0] <= a.hi[0] && a.lo[1] <= b.hi[1] && b.lo[1] <= a.hi[1] &&
+         a.lo[2] <= b.hi[2] && b.lo[2] <= a.hi[2];
+}
+
+// A cell key packs the level and three cell coordinates below 2^19: the
+// finest side is kept at least 2^-17 of the scene's extent.
+constexpr int kCoordinateBits = 19;
+constexpr std::int64_t kCoordinateLimit = std::int64_t(1) << kCoordinateBits;
+constexpr int kLevels = 24;
+using CellCoordinates = std::array<std::int64_t, 3>;
+
+class Grid {
+ public:
+  Grid(const std::array<double, 3>& origin, double finest_side) : origin_(origin) {
+    for (int level = 0; level < kLevels; ++level)
+      side_[level] = std::ldexp(finest_side, level), inverse_[level] = 1 / side_[level];
+  }
+  // A triangle's level has a side longer than its box by a margin, so that
+  // two overlapping boxes of that level or finer have their low corners in
+  // neighbouring cells despite the rounding of cell().
+  int level_of(const Box& box) const {
+    const double extent = box.extent();
+    int level = 0;
+    while (level + 1 < kLevels && side_[level] * (1 - 1e-6) < extent) ++level;
+    return level;
+  }
+  CellCoordinates cell(const std::array<double, 3>& x, int level) const {
+    CellCoordinates c;
+    for (int k = 0; k < 3; ++k)
+      c[k] = std::clamp<std::int64_t>(std::int64_t(std::floor((x[k] - origin_[k]) * inverse_[level])), 0,
+                                      kCoordinateLimit - 1);
+    return c;
+  }
+  static std::uint64_t key(int level, const CellCoordinates& c) {
+    return std::uint64_t(level) << (3 * kCoordinateBits) | std::uint64_t(c[0]) << (2 * kCoordinateBits) |
+           std::uint64_t(c[1]) << kCoordinateBits | std::uint64_t(c[2]);
+  }
+  static int level_of_key(std::uint64_t key) { return int(key >> (3 * kCoordinateBits)); }
+
+ private:
+  std::array<double, 3> origin_;
+  std::array<double, kLevels> side_, inverse_;
+};
+
+// The 97th percentile of the box extents: nearly all triangles share the
+// finest level, and a cell holds a few of them (measured best of 30-99%
+// on Berger scans).
+Grid make_grid(const std::vector<Box>& boxes, const std::vector<std::uint32_t>& live) {
+  Box scene = boxes[live.front()];
+  std::vector<double> extents;
+  extents.reserve(live.size());
+  for (std::uint32_t t : live) {
+    const Box& b = boxes[t];
+    for (int k = 0; k < 3; ++k)
+      scene.lo[k] = std::min(scene.lo[k], b.lo[k]), scene.hi[k] = std::max(scene.hi[k], b.hi[k]);
+    extents.push_back(b.extent());
+  }
+  auto nth = extents.begin() + std::ptrdiff_t(extents.size() * 97 / 100);
+  std::nth_element(extents.begin(), nth, extents.end());
+  double side = std::max(*nth * 1.01, std::ldexp(scene.extent(), 2 - kCoordinateBits));
+  return Grid(scene.lo, side > 0 ? side : 1);
+}
+
+// How the triangles of a finer level k meet those of a coarser level m:
+// as visitors of the coarse cells (one entry per fine triangle), or, when
+// the coarse level has few triangles, by each coarse triangle looking up
+// the fine cells under its box (about (2^(m-k) + 2)^3 lookups).
+struct LevelPlan {
+  std::array<std::size_t, kLevels> count{};
+  std::array<std::array<bool, kLevels>, kLevels> visit{};  // [k][m]
+
+  explicit LevelPlan(const std::vector<int>& level_of_live) {
+    for (int level : level_of_live) ++count[level];
+    for (int k = 0; k < kLevels; ++k)
+      for (int m = k + 1; m < kLevels; ++m) {
+        const double lookups = std::pow(std::ldexp(1.0, m - k) + 2, 3);
+        visit[k][m] = count[k] && count[m] && 4.0 * double(count[k]) <= double(count[m]) * lookups;
+      }
+  }
+  bool looks_down(int m, int k) const { return count[k] && count[m] && !visit[k][m]; }
+};
+
+// Each triangle is a resident of the cell of its box's low corner on its
+// level, and a visitor of that cell on each coarser level in use.
+struct Entry {
+  std::uint64_t key;
+  std::uint32_t visitor;
+  std::uint32_t triangle;
+  bool operator<(const Entry& o) const {
+    return key != o.key ? key < o.key : visitor != o.visitor ? visitor < o.visitor : triangle < o.triangle;
+  }
+};
+
+struct Cell {
+  std::uint64_t key;
+  int level;
+  std::array<std::int64_t, 3> coordinates;
+  std::uint32_t begin, visitors, end;  // residents [begin, visitors), then visitors
+};
+
+// The occupied cells by key: an open-addressing table, as the neighbour
+// lookups are most of the broad phase.
+class CellTable {
+ public:
+  explicit CellTable(const std::vector<Cell>& cells) : cells_(cells) {
+    std::size_t size = 16;
+    while (size < 2 * cells.size()) size *= 2;
+    mask_ = size - 1;
+    slot_.assign(size, kEmpty);
+    for (std::uint32_t i = 0; i < cells.size(); ++i) {
+      std::size_t s = hash(cells[i].key);
+      while (slot_[s] != kEmpty) s = (s + 1) & mask_;
+      slot_[s] = i;
+    }
+  }
+  const Cell* find(std::uint64_t key) const {
+    for (std::size_t s = hash(key);; s = (s + 1) & mask_) {
+      if (slot_[s] == kEmpty) return nullptr;
+      if (cells_[slot_[s]].key == key) return &cells_[slot_[s]];
+    }
+  }
+
+ private:
+  static constexpr std::uint32_t kEmpty = 0xffffffffu;
+  std::size_t hash(std::uint64_t key) const {
+    return std::size_t((key * 0x9E3779B97F4A7C15ull) >> 17) & mask_;
+  }
+  const std::vector<Cell>& cells_;
+  std::vector<std::uint32_t> slot_;
+  std::size_t mask_ = 0;
+};
+
+std::vector<Entry> grid_entries(const Grid& grid, const std::vector<Box>& boxes,
+                                const std::vector<std::uint32_t>& live, const std::vector<int>& level,
+                                const LevelPlan& plan) {
+  std::vector<Entry> entries;
+  entries.reserve(live.size() * 5 / 4);
+  for (std::uint32_t t : live) {
+    entries.push_back({Grid::key(level[t], grid.cell(boxes[t].lo, level[t])), 0, t});
+    for (int coarser = level[t] + 1; coarser < kLevels; ++coarser)
+      if (plan.visit[level[t]][coarser])
+        entries.push_back({Grid::key(coarser, grid.cell(boxes[t].lo, coarser)), 1, t});
+  }
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_sort(entries.begin(), entries.end());
+#else
+  std::sort(entries.begin(), entries.end());
+#endif
+  return entries;
+}
+
+std::vector<Cell> grid_cells(const Grid& grid, const std::vector<Entry>& entries,
+                             const std::vector<Box>& boxes) {
+  std::vector<Cell> cells;
+  for (std::uint32_t i = 0; i < entries.size(); ++i) {
+    if (i == 0 || entries[i].key != entries[i - 1].key) {
+      if (!cells.empty()) cells.back().end = i;
+      const int level = Grid::level_of_key(entries[i].key);
+      cells.push_back({entries[i].key, level, grid.cell(boxes[entries[i].triangle].lo, level), i, i, i});
+    }
+    if (!entries[i].visitor) cells.back().visitors = i + 1;
+  }
+  if (!cells.empty()) cells.back().end = std::uint32_t(entries.size());
+  return cells;
+}
+
+class ExactTest {
+ public:
+  ExactTest(const std::vector<Point>& v, const std::vector<std::array<Index, 3>>& t)
+      : vertices_(v), triangles_(t) {}
+
+  P3 point(Index v) const { return {vertices_[v].x(), vertices_[v].y(), vertices_[v].z()}; }
+
+  // Exactly; the double cross product settles all but nearly flat ones
+  // (its rounding error is below 1e-15 of the bound used).
+  bool degenerate(std::uint32_t t) const {
+    const auto& c = triangles_[t];
+    const Point &p = vertices_[c[0]], &q = vertices_[c[1]], &r = vertices_[c[2]];
+    const Point a = q - p, b = r - p;
+    const double size = std::max({p.cwiseAbs().maxCoeff(), q.cwiseAbs().maxCoeff(), r.cwiseAbs().maxCoeff()});
+    if (a.cross(b).cwiseAbs().maxCoeff() > 1e-12 * size * (a.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff()))
+      return false;
+    return CGAL::collinear(point(c[0]), point(c[1]), point(c[2]));
+  }
+
+  // As PMP decides it: sharing an edge, the triangles meet elsewhere only
+  // if they fold onto each other; sharing a corner, only if the far side
+  // of one meets the other.
+  bool intersect(std::uint32_t a, std::uint32_t b) const {
+    const auto& ta = triangles_[a];
+    const auto& tb = triangles_[b];
+    int shared = 0, ia = -1, ib = -1;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (ta[i] == tb[j]) ++shared, ia = i, ib = j;
+    if (shared == 3) return true;
+    if (shared == 2) return folded(ta, tb);
+    if (shared == 1) {
+      if (off_plane(ta, tb, ib) || off_plane(tb, ta, ia)) return false;
+      return CGAL::do_intersect(triangle(ta), segment(tb, ib)) ||
+             CGAL::do_intersect(triangle(tb), segment(ta, ia));
+    }
+    if (off_plane(ta, tb) || off_plane(tb, ta)) return false;
+    return CGAL::do_intersect(triangle(ta), triangle(tb));
+  }
+
+ private:
+  K::Triangle_3 triangle(const std::array<Index, 3>& c) const {
+    return {point(c[0]), point(c[1]), point(c[2])};
+  }
+  K::Segment_3 segment(const std::array<Index, 3>& c, int skipped_corner) const {
+    return {point(c[(skipped_corner + 1) % 3]), point(c[(skipped_corner + 2) % 3])};
+  }
+  // The far corners of u are strictly on one side of t's plane: the two
+  // triangles meet in their shared corner only (the common case, and two
+  // orientation tests instead of two segment-triangle tests).
+  bool off_plane(const std::array<Index, 3>& t, const std::array<Index, 3>& u, int shared_in_u) const {
+    const P3 p = point(t[0]), q = point(t[1]), r = point(t[2]);
+    const CGAL::Orientation a = CGAL::orientation(p, q, r, point(u[(shared_in_u + 1) % 3]));
+    return a != CGAL::COPLANAR && a == CGAL::orientation(p, q, r, point(u[(shared_in_u + 2) % 3]));
+  }
+  bool off_plane(const std::array<Index, 3>& t, const std::array<Index, 3>& u) const {
+    const P3 p = point(t[0]), q = point(t[1]), r = point(t[2]);
+    const CGAL::Orientation a = CGAL::orientation(p, q, r, point(u[0]));
+    return a != CGAL::COPLANAR && a == CGAL::orientation(p, q, r, point(u[1])) &&
+           a == CGAL::orientation(p, q, r, point(u[2]));
+  }
+  static Index third(const std::array<Index, 3>& c, const std::array<Index, 3>& other) {
+    for (Index v : c)
+      if (std::find(other.begin(), other.end(), v) == other.end()) return v;
+    return c[0];
+  }
+  bool folded(const std::array<Index, 3>& ta, const std::array<Index, 3>& tb) const {
+    const Index r = third(ta, tb), s = third(tb, ta);
+    Index p = 0, q = 0;
+    for (int i = 0; i < 3; ++i)
+      if (ta[i] == r) p = ta[(i + 1) % 3], q = ta[(i + 2) % 3];
+    return CGAL::coplanar(point(p), point(q), point(r), point(s)) &&
+           CGAL::coplanar_orientation(point(p), point(q), point(r), point(s)) == CGAL::POSITIVE;
+  }
+
+  const std::vector<Point>& vertices_;
+  const std::vector<std::array<Index, 3>>& triangles_;
+};
+
+// The cell's pairs: among its residents, its residents with those of the
+// 13 neighbours after it, its visitors with the residents of all 27.
+template <class Test>
+void test_cell(const Cell& cell, const CellTable& table, const std::vector<Entry>& entries,
+               const std::vector<FloatBox>& boxes, Test&& test) {
+  for (std::uint32_t i = cell.begin; i < cell.visitors; ++i)
+    for (std::uint32_t j = i + 1; j < cell.visitors; ++j) test(boxes[i], entries[i].triangle, j);
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        const CellCoordinates c = {cell.coordinates[0] + dx, cell.coordinates[1] + dy,
+                                   cell.coordinates[2] + dz};
+        if (std::any_of(c.begin(), c.end(), [](std::int64_t x) { return x < 0 || x >= kCoordinateLimit; }))
+          continue;
+        const bool forward = dx > 0 || (dx == 0 && (dy > 0 || (dy == 0 && dz > 0)));
+        const Cell* other = table.find(Grid::key(cell.level, c));
+        if (!other) continue;
+        for (std::uint32_t i = forward ? cell.begin : cell.visitors; i < cell.end; ++i)
+          for (std::uint32_t j = other->begin; j < other->visitors; ++j)
+            test(boxes[i], entries[i].triangle, j);
+      }
+}
+
+// A coarse triangle against the residents of the finer levels it looks
+// down on: the cells from one below its box's low corner to its high one.
+template <class Test>
+void test_from_above(const FloatBox& box, std::uint32_t u, const Box& box_of_u, int m, const Grid& grid,
+                     const LevelPlan& plan, const CellTable& table, Test&& test) {
+  for (int k = 0; k < m; ++k) {
+    if (!plan.looks_down(m, k)) continue;
+    const CellCoordinates lo = grid.cell(box_of_u.lo, k), hi = grid.cell(box_of_u.hi, k);
+    for (std::int64_t x = std::max<std::int64_t>(lo[0] - 1, 0); x <= hi[0]; ++x)
+      for (std::int64_t y = std::max<std::int64_t>(lo[1] - 1, 0); y <= hi[1]; ++y)
+        for (std::int64_t z = std::max<std::int64_t>(lo[2] - 1, 0); z <= hi[2]; ++z)
+          if (const Cell* cell = table.find(Grid::key(k, {x, y, z})))
+            for (std::uint32_t j = cell->begin; j < cell->visitors; ++j) test(box, u, j);
+  }
+}
+
+// The triangles with an area (the others are the pairs (t, t)) and their
+// boxes.
+std::vector<std::uint32_t> live_triangles(const std::vector<Point>& vertices,
+                                          const std::vector<std::array<Index, 3>>& triangles,
+                                          const ExactTest& exact, std::vector<Box>& boxes,
+                                          std::vector<TriangleIndexPair>& degenerate) {
+  boxes.resize(triangles.size());
+  std::vector<std::uint8_t> flat(triangles.size());
+  parallel_range(0, triangles.size(), [&](std::size_t t) {
+    flat[t] = exact.degenerate(std::uint32_t(t));
+    for (int k = 0; k < 3; ++k) {
+      const auto [lo, hi] = std::minmax({vertices[triangles[t][0]][k], vertices[triangles[t][1]][k],
+                                         vertices[triangles[t][2]][k]});
+      boxes[t].lo[k] = lo, boxes[t].hi[k] = hi;
+    }
+  });
+  std::vector<std::uint32_t> live;
+  live.reserve(triangles.size());
+  for (std::uint32_t t = 0; t < triangles.size(); ++t) {
+    if (flat[t]) degenerate.emplace_back(t, t);
+    else live.push_back(t);
+  }
+  return live;
+}
+
+// With a focus, only the focus triangles and those whose boxes meet a
+// focus box take part: the focus is small (what a repair changed), and
+// this keeps the check local. Cubes the size of the largest focus box
+// (within the box of all focus boxes) hold the focus boxes; another box
+// is kept if it meets such a cube, or covers too many to look at.
+class FocusCubes {
+ public:
+  FocusCubes(const std::vector<Box>& boxes, const std::vector<std::uint32_t>& focused)
+      : all_(boxes[focused.front()]), grid_(all_.lo, 1) {
+    double side = 0;
+    for (std::uint32_t t : focused) {
+      for (int k = 0; k < 3; ++k)
+        all_.lo[k] = std::min(all_.lo[k], boxes[t].lo[k]), all_.hi[k] = std::max(all_.hi[k], boxes[t].hi[k]);
+      side = std::max(side, boxes[t].extent());
+    }
+    side = std::max(side, all_.extent() * 1e-3);
+    grid_ = Grid(all_.lo, side > 0 ? side : 1);
+    for (std::uint32_t t : focused) {
+      const auto [lo, hi] = range(boxes[t]);
+      for_each_cube(lo, hi, [&](std::uint64_t key) { cubes_.push_back(key); });
+    }
+    std::sort(cubes_.begin(), cubes_.end());
+  }
+
+  bool near(const Box& b) const {
+    for (int k = 0; k < 3; ++k)
+      if (b.lo[k] > all_.hi[k] || all_.lo[k] > b.hi[k]) return false;
+    const auto [lo, hi] = range(b);
+    if ((hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1) > 64) return true;
+    bool found = false;
+    for_each_cube(lo, hi, [&](std::uint64_t key) {
+      found = found || std::binary_search(cubes_.begin(), cubes_.end(), key);
+    });
+    return found;
+  }
+
+ private:
+  std::pair<CellCoordinates, CellCoordinates> range(const Box& b) const {
+    std::array<double, 3> lo, hi;
+    for (int k = 0; k < 3; ++k) lo[k] = std::max(b.lo[k], all_.lo[k]), hi[k] = std::min(b.hi[k], all_.hi[k]);
+    return {grid_.cell(lo, 0), grid_.cell(hi, 0)};
+  }
+  template <class Visit>
+  static void for_each_cube(const CellCoordinates& lo, const CellCoordinates& hi, Visit&& visit) {
+    for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
+      for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
+        for (std::int64_t z = lo[2]; z <= hi[2]; ++z) visit(Grid::key(0, {x, y, z}));
+  }
+
+  Box all_;
+  Grid grid_;
+  std::vector<std::uint64_t> cubes_;
+};
+
+std::vector<std::uint32_t> near_focus(const std::vector<Box>& boxes, const std::vector<std::uint32_t>& live,
+                                      const std::vector<std::uint8_t>& focus) {
+  std::vector<std::uint32_t> focused;
+  for (std::uint32_t t : live)
+    if (focus[t]) focused.push_back(t);
+  if (focused.empty()) return focused;
+  const FocusCubes cubes(boxes, focused);
+  std::vector<std::uint32_t> near;
+  for (std::uint32_t t : live)
+    if (focus[t] || cubes.near(boxes[t])) near.push_back(t);
+  return near;
+}
+
+// The triangles of a coarse level that look down on a finer one.
+std::vector<std::uint32_t> coarse_triangles(const std::vector<std::uint32_t>& live,
+                                            const std::vector<int>& level, const LevelPlan& plan) {
+  std::vector<std::uint32_t> coarse;
+  for (std::uint32_t t : live)
+    for (int k = 0; k < level[t]; ++k)
+      if (plan.looks_down(level[t], k)) {
+        coarse.push_back(t);
+        break;
+      }
+  return coarse;
+}
+
+}  // namespace
+
+std::vector<TriangleIndexPair> find_triangle_intersections(
+    const std::vector<Point>& vertices, const std::vector<std::array<Index, 3>>& triangles,
+    const std::vector<std::uint8_t>* focus) {
+  const auto in_focus = [&](std::uint32_t t) { return !focus || (*focus)[t]; };
+  const ExactTest exact(vertices, triangles);
+  std::vector<Box> boxes;
+  std::vector<TriangleIndexPair> pairs;
+  std::vector<std::uint32_t> live = live_triangles(vertices, triangles, exact, boxes, pairs);
+  if (focus) {
+    pairs.erase(std::remove_if(pairs.begin(), pairs.end(), [&](auto p) { return !in_focus(p.first); }),
+                pairs.end());
+    live = near_focus(boxes, live, *focus);
+  }
+  if (live.empty()) return pairs;
+  const Grid grid = make_grid(boxes, live);
+  std::vector<int> level(triangles.size(), 0), live_levels;
+  for (std::uint32_t t : live) live_levels.push_back(level[t] = grid.level_of(boxes[t]));
+  const LevelPlan plan(live_levels);
+  const std::vector<Entry> entries = grid_entries(grid, boxes, live, level, plan);
+  const std::vector<Cell> cells = grid_cells(grid, entries, boxes);
+  const CellTable table(cells);
+  std::vector<FloatBox> entry_boxes;
+  entry_boxes.reserve(entries.size());
+  for (const Entry& e : entries) entry_boxes.emplace_back(boxes[e.triangle], in_focus(e.triangle));
+  std::mutex found;
+  // Triangle s (with its box) against the triangle of entry j.
+  const auto test = [&](const FloatBox& box, std::uint32_t s, std::uint32_t j) {
+    const FloatBox& other = entry_boxes[j];
+    if (!(box.focus || other.focus) || !overlap(box, other)) return;
+    const std::uint32_t t = entries[j].triangle;
+    if (!exact.intersect(s, t)) return;
+    const std::lock_guard<std::mutex> lock(found);
+    pairs.emplace_back(std::min(s, t), std::max(s, t));
+  };
+  parallel_range(0, cells.size(), [&](std::size_t c) { test_cell(cells[c], table, entries, entry_boxes, test); });
+  const std::vector<std::uint32_t> coarse = coarse_triangles(live, level, plan);
+  parallel_range(0, coarse.size(), [&](std::size_t i) {
+    const std::uint32_t u = coarse[i];
+    test_from_above(FloatBox(boxes[u], in_focus(u)), u, boxes[u], level[u], grid, plan, table, test);
+  });
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
+}  // namespace powercrust::internal
