@@ -232,31 +232,47 @@ void round_as_written(Mesh& mesh, const Written& as_written) {
 // One pass of CGAL's repair around the faces, then back to float; the
 // pairs left, found among the triangles the pass changed.
 std::vector<std::pair<Face, Face>> repair_pass(Mesh& mesh, const std::vector<Face>& faces, int rings,
-                                               const MeshSnapshot& before, const Written& as_written) {
-  // Three growth steps, not CGAL's default 7: on Berger's daratech steps
-  // 4-7 took 26 s a pass and cleared no more pairs; with two, a noisy
-  // sphere keeps 124 of 312 pairs.
+                                               int growth_steps, const MeshSnapshot& before,
+                                               const Written& as_written) {
   PMP::experimental::remove_self_intersections(
       region_around(mesh, faces, rings), mesh,
-      CGAL::parameters::preserve_genus(true).number_of_iterations(3));
+      CGAL::parameters::preserve_genus(true).number_of_iterations(growth_steps));
   round_as_written(mesh, as_written);
   return bad_pairs(mesh, before, faces);
 }
 
 // The first pass runs on the doubles (in floats it often fails: features
-// a few float steps long have no room); then a few passes on the floats
-// for what rounding made, on wider regions, while they help.
+// a few float steps long have no room); then passes on the floats for what
+// rounding made, on wider regions. Passes grow CGAL's region one step;
+// once they stop helping, three steps, but only where the cheap passes
+// helped at all: three steps cost up to 26 s a pass on a small region
+// (Berger daratech, two partial bunny scans) where nothing is cleared. A
+// pass that leaves as many pairs as it met is undone; two such passes of
+// three steps end the repair.
 EmbeddingCounts repair(Mesh& mesh, const std::vector<Face>& bad_faces, std::size_t pairs_found,
                        const Written& as_written) {
   EmbeddingCounts counts;
-  counts.pairs_found = pairs_found;
+  counts.pairs_found = counts.pairs_left = pairs_found;
   MeshSnapshot before = snapshot(mesh);
   for (P3& p : before.points) p = as_written(p);
-  std::vector<std::pair<Face, Face>> pairs = repair_pass(mesh, bad_faces, 2, before, as_written);
-  for (int round = 0, stalled = 0; round < 6 && stalled < 2 && !pairs.empty(); ++round) {
-    const std::size_t left = pairs.size();
-    pairs = repair_pass(mesh, faces_of(pairs), 2 + 2 * round, snapshot(mesh), as_written);
-    stalled = pairs.size() >= left ? stalled + 1 : 0;
+  const Mesh original = mesh;
+  std::vector<std::pair<Face, Face>> pairs = repair_pass(mesh, bad_faces, 2, 1, before, as_written);
+  if (pairs.size() >= pairs_found) {  // undone: the crust as it was, as written
+    mesh = original;
+    round_as_written(mesh, as_written);
+    return counts;
+  }
+  for (int round = 0, steps = 1, stalls = 0; round < 8 && !pairs.empty(); ++round) {
+    const Mesh kept = mesh;
+    std::vector<std::pair<Face, Face>> left =
+        repair_pass(mesh, faces_of(pairs), 2 + 2 * (round % 4), steps, snapshot(mesh), as_written);
+    if (left.size() < pairs.size()) {
+      pairs = std::move(left);
+      continue;
+    }
+    mesh = kept;
+    if (steps == 3 && ++stalls == 2) break;
+    steps = 3;
   }
   counts.pairs_left = pairs.size();
   return counts;
@@ -395,6 +411,7 @@ EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progre
   for (std::int64_t p : bad_polygons)
     for (std::uint32_t t = fans.first[p]; t < fans.first[p + 1]; ++t) bad_faces.push_back(fans.face[t]);
   EmbeddingCounts counts = repair(mesh, bad_faces, pairs_found, as_written);
+  polygon_of = mesh.property_map<Face, std::int64_t>("f:polygon").first;  // the mesh may be a copy
   crust = crust_from_mesh(crust, mesh, polygon_of, fans, as_written, counts);
   return counts;
 }
