@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "internal/triangle_intersections.h"
 #include "powercrust/reconstruct.h"
 #include "powercrust/surface_check.h"
 #include "self_intersections.h"
@@ -28,6 +29,16 @@ bool float_representable(const Point& p) {
   return p.cast<float>().cast<double>() == p;
 }
 
+std::size_t near_pairs(const Crust& crust, double of_diagonal) {
+  const TriangleMesh mesh = triangulate(crust);
+  Eigen::AlignedBox3d box;
+  for (const Point& v : mesh.vertices) box.extend(v);
+  std::vector<internal::TriangleIndexPair> near;
+  internal::find_triangle_intersections(mesh.vertices, mesh.triangles, nullptr,
+                                        of_diagonal * box.diagonal().norm(), &near);
+  return near.size();
+}
+
 TEST(SelfIntersectionRepair, NoisySphereLosesMostCrossingsAndKeepsItsTopology) {
   const std::vector<Point> pts = noisy_sphere(0.01, 4321);
   Options raw;
@@ -41,9 +52,11 @@ TEST(SelfIntersectionRepair, NoisySphereLosesMostCrossingsAndKeepsItsTopology) {
   EXPECT_TRUE(t.closed_oriented_manifold());
   // What the float formats write is what was checked and repaired.
   for (const Point& v : r.crust.vertices) ASSERT_TRUE(float_representable(v)) << v.transpose();
-  // The reported count of pairs left is the truth, by the tests' own checker.
+  // The reported count of pairs left is the truth, by the tests' own
+  // checker, plus the pairs sharing no corner nearer than 2e-9 of the
+  // diagonal (which tolerance-based checkers count as touching).
   const SelfIntersectionCount si = self_intersections(r.crust);
-  EXPECT_EQ(si.pairs + si.degenerate, r.stats.crust_self_intersections_left);
+  EXPECT_EQ(si.pairs + si.degenerate + near_pairs(r.crust, 2e-9), r.stats.crust_self_intersections_left);
   EXPECT_EQ(si.not_added, 0u);
   // Not yet 0 here (CGAL's repair gives up on some): it must clear at
   // least three quarters of the pairs found.

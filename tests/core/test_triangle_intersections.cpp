@@ -87,6 +87,22 @@ TEST(TriangleIntersections, ExactTouchIsFoundAndAHairAwayIsNot) {
   EXPECT_TRUE(find_triangle_intersections(mesh.vertices, mesh.triangles).empty());
 }
 
+TEST(TriangleIntersections, NearSheetsAreFoundWithinTheClearanceOnly) {
+  TriangleMesh mesh;
+  // A triangle 1e-3 above another, and one sharing a corner with the first
+  // that touches the second in a corner.
+  mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.1, 0.1, 1e-3}, {1, 0.1, 1e-3}, {0.1, 1, 1e-3},
+                   {0.5, 0.5, 1e-3}, {1, 1, 1}};
+  mesh.triangles = {{0, 1, 2}, {3, 4, 5}, {0, 6, 7}};
+  const std::vector<internal::TriangleIndexPair> touching = {{1, 2}};
+  std::vector<internal::TriangleIndexPair> near;
+  EXPECT_EQ(find_triangle_intersections(mesh.vertices, mesh.triangles), touching);
+  EXPECT_EQ(find_triangle_intersections(mesh.vertices, mesh.triangles, nullptr, 1e-2, &near), touching);
+  EXPECT_EQ(near, (std::vector<internal::TriangleIndexPair>{{0, 1}}));  // {0, 2} share a corner
+  EXPECT_EQ(find_triangle_intersections(mesh.vertices, mesh.triangles, nullptr, 1e-4, &near), touching);
+  EXPECT_TRUE(near.empty());
+}
+
 TEST(TriangleIntersections, FlatTriangleIsItsOwnPair) {
   TriangleMesh mesh;
   mesh.vertices = {{0, 0, 0}, {1, 1, 1}, {2, 2, 2 + 1e-30}, {0, 1, 0}};

@@ -50,7 +50,8 @@ class Written {
     Eigen::AlignedBox3d box;
     for (const Point& v : vertices) box.extend(v);
     const double far = std::max(box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff());
-    floats_ = !box.isEmpty() && std::ldexp(far, -23) <= 1e-6 * box.diagonal().norm();
+    step_ = std::ldexp(far, -23);
+    floats_ = !box.isEmpty() && step_ <= 1e-6 * box.diagonal().norm();
   }
   Point operator()(const Point& p) const {
     return floats_ ? Point(float_rounded(p.x()), float_rounded(p.y()), float_rounded(p.z())) : p;
@@ -58,9 +59,12 @@ class Written {
   P3 operator()(const P3& p) const {
     return floats_ ? P3(float_rounded(p.x()), float_rounded(p.y()), float_rounded(p.z())) : p;
   }
+  // The longest step between two written coordinates (0 for doubles).
+  double step() const { return floats_ ? step_ : 0.0; }
 
  private:
   bool floats_ = true;
+  double step_ = 0;
 };
 
 // Twice the area over the squared longest edge: 0 for a flat triangle.
@@ -179,26 +183,51 @@ std::vector<std::pair<Face, Face>> bad_pairs(const Mesh& mesh, const MeshSnapsho
   return pairs;
 }
 
-// The polygons of the crust, as written, with a triangle that crosses or
-// touches another; the number of such pairs.
-std::vector<std::int64_t> polygons_not_embedded(const Crust& crust, const Written& as_written,
-                                                std::size_t& pairs_found) {
-  std::vector<Point> points(crust.vertices.size());
-  parallel_range(0, points.size(), [&](std::size_t v) { points[v] = as_written(crust.vertices[v]); });
+// The crust's triangles as written: float corners, each polygon's fan.
+struct WrittenTriangles {
+  std::vector<Point> points;
   std::vector<std::array<Index, 3>> triangles;
   std::vector<std::int64_t> polygon_of;
+};
+
+WrittenTriangles written_triangles(const Crust& crust, const Written& as_written) {
+  WrittenTriangles w;
+  w.points.resize(crust.vertices.size());
+  parallel_range(0, w.points.size(), [&](std::size_t v) { w.points[v] = as_written(crust.vertices[v]); });
   for (std::size_t f = 0; f < crust.faces.size(); ++f) {
     const Index* c = crust.faces.begin(f);
     for (std::uint32_t k = 1; k + 1 < crust.faces.degree(f); ++k) {
-      triangles.push_back({c[0], c[k], c[k + 1]});
-      polygon_of.push_back(std::int64_t(f));
+      w.triangles.push_back({c[0], c[k], c[k + 1]});
+      w.polygon_of.push_back(std::int64_t(f));
     }
   }
+  return w;
+}
+
+// Sheets of the surface closer than this are pushed apart: 2e-9 of the
+// diagonal, twice the tolerance of the project's evaluation tools for
+// touching triangles (below a float step for coordinates far out).
+double clearance_of(const std::vector<Point>& vertices) {
+  Eigen::AlignedBox3d box;
+  for (const Point& v : vertices) box.extend(v);
+  return box.isEmpty() ? 0.0 : 2e-9 * box.diagonal().norm();
+}
+
+// The polygons of the crust, as written, with a triangle that crosses or
+// touches another; the number of such pairs, and of near pairs (closer
+// than the clearance, not touching).
+std::vector<std::int64_t> polygons_not_embedded(const Crust& crust, const Written& as_written,
+                                                double clearance, std::size_t& pairs_found,
+                                                std::size_t& near_found) {
+  const WrittenTriangles w = written_triangles(crust, as_written);
   std::vector<std::int64_t> polygons;
-  const std::vector<TriangleIndexPair> pairs = find_triangle_intersections(points, triangles);
+  std::vector<TriangleIndexPair> near;
+  const std::vector<TriangleIndexPair> pairs =
+      find_triangle_intersections(w.points, w.triangles, nullptr, clearance, &near);
   pairs_found = pairs.size();
+  near_found = near.size();
   for (const auto& [a, b] : pairs)
-    polygons.push_back(polygon_of[a]), polygons.push_back(polygon_of[b]);
+    polygons.push_back(w.polygon_of[a]), polygons.push_back(w.polygon_of[b]);
   std::sort(polygons.begin(), polygons.end());
   polygons.erase(std::unique(polygons.begin(), polygons.end()), polygons.end());
   return polygons;
@@ -229,50 +258,58 @@ void round_as_written(Mesh& mesh, const Written& as_written) {
   for (VertexIndex v : mesh.vertices()) mesh.point(v) = as_written(mesh.point(v));
 }
 
+// How hard a pass of CGAL's repair tries: its region grows this many
+// steps, and may or may not cut a handle through a crossing.
+struct PassEffort {
+  int growth_steps;
+  bool keep_genus;
+};
+
 // One pass of CGAL's repair around the faces, then back to float; the
 // pairs left, found among the triangles the pass changed.
 std::vector<std::pair<Face, Face>> repair_pass(Mesh& mesh, const std::vector<Face>& faces, int rings,
-                                               int growth_steps, const MeshSnapshot& before,
+                                               PassEffort effort, const MeshSnapshot& before,
                                                const Written& as_written) {
   PMP::experimental::remove_self_intersections(
       region_around(mesh, faces, rings), mesh,
-      CGAL::parameters::preserve_genus(true).number_of_iterations(growth_steps));
+      CGAL::parameters::preserve_genus(effort.keep_genus).number_of_iterations(effort.growth_steps));
   round_as_written(mesh, as_written);
   return bad_pairs(mesh, before, faces);
 }
 
 // The first pass runs on the doubles (in floats it often fails: features
 // a few float steps long have no room); then passes on the floats for what
-// rounding made, on wider regions. Passes grow CGAL's region one step;
-// once they stop helping, three steps, but only where the cheap passes
-// helped at all: three steps cost up to 26 s a pass on a small region
-// (Berger daratech, two partial bunny scans) where nothing is cleared. A
-// pass that leaves as many pairs as it met is undone; two such passes of
-// three steps end the repair.
+// rounding made, on wider regions. A pass that leaves as many pairs as it
+// met is undone, and the next one tries harder: one growth step, then
+// three (up to 26 s a pass on a small region where nothing clears, as on
+// Berger daratech or two partial bunny scans: so only where cheap passes
+// helped at all), then three that may cut a handle through the crossing
+// (daratech: 91 pairs left otherwise). Two undone passes of that kind end
+// the repair.
 EmbeddingCounts repair(Mesh& mesh, const std::vector<Face>& bad_faces, std::size_t pairs_found,
                        const Written& as_written) {
-  EmbeddingCounts counts;
-  counts.pairs_found = counts.pairs_left = pairs_found;
+  constexpr PassEffort kEfforts[] = {{1, true}, {3, true}, {3, false}};
+  EmbeddingCounts counts{pairs_found, pairs_found, 0};
   MeshSnapshot before = snapshot(mesh);
   for (P3& p : before.points) p = as_written(p);
   const Mesh original = mesh;
-  std::vector<std::pair<Face, Face>> pairs = repair_pass(mesh, bad_faces, 2, 1, before, as_written);
+  std::vector<std::pair<Face, Face>> pairs = repair_pass(mesh, bad_faces, 2, kEfforts[0], before, as_written);
   if (pairs.size() >= pairs_found) {  // undone: the crust as it was, as written
     mesh = original;
     round_as_written(mesh, as_written);
     return counts;
   }
-  for (int round = 0, steps = 1, stalls = 0; round < 8 && !pairs.empty(); ++round) {
+  for (int round = 0, effort = 0, stalls = 0; round < 10 && !pairs.empty(); ++round) {
     const Mesh kept = mesh;
     std::vector<std::pair<Face, Face>> left =
-        repair_pass(mesh, faces_of(pairs), 2 + 2 * (round % 4), steps, snapshot(mesh), as_written);
+        repair_pass(mesh, faces_of(pairs), 2 + 2 * (round % 4), kEfforts[effort], snapshot(mesh), as_written);
     if (left.size() < pairs.size()) {
       pairs = std::move(left);
       continue;
     }
     mesh = kept;
-    if (steps == 3 && ++stalls == 2) break;
-    steps = 3;
+    if (effort == 2 && ++stalls == 2) break;
+    effort = std::min(effort + 1, 2);
   }
   counts.pairs_left = pairs.size();
   return counts;
@@ -385,27 +422,159 @@ Crust crust_from_mesh(const Crust& before, const Mesh& mesh, PolygonMap& polygon
   return out;
 }
 
-}  // namespace
+// The closest points of segments pq and rs (least squares on the two
+// parameters, clamped to the segments).
+std::pair<Point, Point> closest_on_segments(const Point& p, const Point& q, const Point& r, const Point& s) {
+  const Point d1 = q - p, d2 = s - r, w = p - r;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), b = d1.dot(d2), c = d1.dot(w), f = d2.dot(w);
+  const double denominator = a * e - b * b;
+  double t1 = denominator > 0 ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
+  double t2 = e > 0 ? (b * t1 + f) / e : 0.0;
+  if (t2 < 0 || t2 > 1) {
+    t2 = std::clamp(t2, 0.0, 1.0);
+    t1 = a > 0 ? std::clamp((b * t2 - c) / a, 0.0, 1.0) : 0.0;
+  }
+  return {p + t1 * d1, r + t2 * d2};
+}
 
-EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progress) {
-  rotate_to_fan_corners(crust);
-  const Written as_written(crust.vertices);
-  std::size_t pairs_found = 0;
-  const std::vector<std::int64_t> bad_polygons = polygons_not_embedded(crust, as_written, pairs_found);
-  if (bad_polygons.empty()) {  // the polygons stand as they are, as written
-    for (Point& v : crust.vertices) v = as_written(v);
-    return {};
+// The closest points of two triangles that do not meet: of a corner and
+// the other triangle, or of two edges.
+std::pair<Point, Point> closest_points(const std::array<Point, 3>& t, const std::array<Point, 3>& u) {
+  const auto as_p3 = [](const Point& x) { return P3(x.x(), x.y(), x.z()); };
+  const K::Triangle_3 tt(as_p3(t[0]), as_p3(t[1]), as_p3(t[2])), tu(as_p3(u[0]), as_p3(u[1]), as_p3(u[2]));
+  const auto project = K().construct_projected_point_3_object();
+  std::pair<Point, Point> best;
+  double best_distance = INFINITY;
+  const auto consider = [&](const Point& x, const Point& y) {
+    if ((x - y).squaredNorm() < best_distance) best_distance = (x - y).squaredNorm(), best = {x, y};
+  };
+  for (int i = 0; i < 3; ++i) {
+    const P3 on_u = project(tu, as_p3(t[i])), on_t = project(tt, as_p3(u[i]));
+    consider(t[i], Point(on_u.x(), on_u.y(), on_u.z()));
+    consider(Point(on_t.x(), on_t.y(), on_t.z()), u[i]);
+    for (int j = 0; j < 3; ++j) {
+      const auto [x, y] = closest_on_segments(t[i], t[(i + 1) % 3], u[j], u[(j + 1) % 3]);
+      consider(x, y);
+    }
   }
-  // Crossings on more than 1 polygon in 50 are no local defect: CGAL's
-  // regions would grow over the whole crust. It is reported as it is.
-  if (bad_polygons.size() * 50 > crust.faces.size()) {
-    for (Point& v : crust.vertices) v = as_written(v);
-    return {pairs_found, pairs_found, 0};
+  return best;
+}
+
+// The move of each pair: its two triangles apart along the line of their
+// closest points, each by half the distance.
+std::vector<Point> pair_moves(const WrittenTriangles& w, const std::vector<TriangleIndexPair>& near,
+                              double distance) {
+  std::vector<Point> away(near.size());
+  for (std::size_t i = 0; i < near.size(); ++i) {
+    const auto [a, b] = near[i];
+    std::array<Point, 3> ta, tb;
+    for (int k = 0; k < 3; ++k) ta[k] = w.points[w.triangles[a][k]], tb[k] = w.points[w.triangles[b][k]];
+    const auto [pa, pb] = closest_points(ta, tb);
+    away[i] = pa - pb;
+    if (!(away[i].norm() > 0)) {  // crossing: along a's normal, away from b's middle
+      const Point normal = (ta[1] - ta[0]).cross(ta[2] - ta[0]);
+      const Point between = (ta[0] + ta[1] + ta[2] - tb[0] - tb[1] - tb[2]) / 3;
+      away[i] = normal.dot(between) < 0 ? -normal : normal;
+    }
+    away[i] *= distance / 2 / away[i].norm();
   }
-  if (progress) progress(Phase::Crust, 0.995);
+  return away;
+}
+
+// The crust's corners with the moves of the chosen pairs applied (a corner
+// in several pairs moves by their sum, at most 1.5 times one move), as
+// written.
+std::vector<Point> moved_corners(const std::vector<Point>& vertices, const WrittenTriangles& w,
+                                 const std::vector<TriangleIndexPair>& near, const std::vector<Point>& away,
+                                 const std::vector<std::uint8_t>& chosen, const Written& as_written) {
+  std::vector<Point> shift(vertices.size(), Point::Zero());
+  double longest = 0;
+  for (std::size_t i = 0; i < near.size(); ++i) {
+    if (!chosen[i]) continue;
+    longest = std::max(longest, away[i].norm());
+    for (int k = 0; k < 3; ++k) shift[w.triangles[near[i].first][k]] += away[i], shift[w.triangles[near[i].second][k]] -= away[i];
+  }
+  std::vector<Point> out = vertices;
+  for (std::size_t v = 0; v < out.size(); ++v) {
+    const double length = shift[v].norm();
+    if (length > 0) out[v] = as_written(out[v] + shift[v] * std::min(1.0, 1.5 * longest / length));
+  }
+  return out;
+}
+
+// Pairs whose moved corners are corners of a triangle in a new contact
+// are moved no more.
+void unchoose_contacts(const std::vector<TriangleIndexPair>& meet, const std::vector<TriangleIndexPair>& before,
+                       const WrittenTriangles& w, const std::vector<TriangleIndexPair>& near,
+                       std::vector<std::uint8_t>& chosen) {
+  std::vector<std::uint8_t> in_contact(w.points.size(), 0);
+  for (const TriangleIndexPair& p : meet)
+    if (!std::binary_search(before.begin(), before.end(), p))
+      for (std::uint32_t t : {p.first, p.second})
+        for (Index v : w.triangles[t]) in_contact[v] = 1;
+  for (std::size_t i = 0; i < near.size(); ++i)
+    for (std::uint32_t t : {near[i].first, near[i].second})
+      for (Index v : w.triangles[t])
+        if (in_contact[v]) chosen[i] = 0;
+}
+
+bool share_a_corner(const WrittenTriangles& w, const TriangleIndexPair& p) {
+  const auto& a = w.triangles[p.first];
+  const auto& b = w.triangles[p.second];
+  return std::any_of(a.begin(), a.end(), [&](Index v) { return std::find(b.begin(), b.end(), v) != b.end(); });
+}
+
+struct PairsLeft {
+  std::size_t meeting = 0, near = 0;
+};
+
+// Two sheets that come closer than the clearance without touching (float
+// rounding puts a corner a fraction of a step from a plane), or cross by
+// less than a float step, are pushed apart. A pair whose move makes a new
+// contact is not moved; a few rounds while that helps. The crust is as
+// written on return.
+PairsLeft separate_near_sheets(Crust& crust, const Written& as_written, double clearance) {
+  for (Point& v : crust.vertices) v = as_written(v);
+  std::vector<TriangleIndexPair> near;
+  WrittenTriangles w = written_triangles(crust, as_written);
+  std::vector<TriangleIndexPair> meeting =
+      find_triangle_intersections(w.points, w.triangles, nullptr, clearance, &near);
+  const double distance = 2 * clearance + 2 * as_written.step();
+  for (int round = 0; round < 6; ++round) {
+    std::vector<TriangleIndexPair> movable = near;
+    for (const TriangleIndexPair& p : meeting)
+      if (p.first != p.second && !share_a_corner(w, p)) movable.push_back(p);
+    if (movable.empty()) break;
+    const std::vector<Point> away = pair_moves(w, movable, distance);
+    std::vector<std::uint8_t> chosen(movable.size(), 1);
+    std::vector<TriangleIndexPair> left, meet;
+    bool helped = false;
+    for (int attempt = 0; attempt < 3 && !helped; ++attempt) {
+      WrittenTriangles trial = w;
+      trial.points = moved_corners(crust.vertices, w, movable, away, chosen, as_written);
+      meet = find_triangle_intersections(trial.points, trial.triangles, nullptr, clearance, &left);
+      const bool new_contact = std::any_of(meet.begin(), meet.end(), [&](const TriangleIndexPair& p) {
+        return !std::binary_search(meeting.begin(), meeting.end(), p);
+      });
+      if (!new_contact && meet.size() + left.size() < meeting.size() + near.size()) {
+        crust.vertices = trial.points, w = std::move(trial), helped = true;
+        break;
+      }
+      unchoose_contacts(meet, meeting, w, movable, chosen);
+    }
+    if (!helped) break;
+    near = std::move(left), meeting = std::move(meet);
+  }
+  return {meeting.size(), near.size()};
+}
+
+// CGAL's repair on the crossing polygons, in a triangle mesh of the crust;
+// the crust as written on return.
+EmbeddingCounts repair_crossings(Crust& crust, const std::vector<std::int64_t>& bad_polygons,
+                                 std::size_t pairs_found, const Written& as_written) {
   Mesh mesh;
   PolygonMap polygon_of = mesh.add_property_map<Face, std::int64_t>("f:polygon", -1).first;
-  if (!build_mesh(crust, mesh, polygon_of)) return {};
+  if (!build_mesh(crust, mesh, polygon_of)) return {pairs_found, pairs_found, 0};
   const Fans fans = record_fans(mesh, polygon_of, crust.faces.size());
   std::vector<Face> bad_faces;
   for (std::int64_t p : bad_polygons)
@@ -413,6 +582,31 @@ EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progre
   EmbeddingCounts counts = repair(mesh, bad_faces, pairs_found, as_written);
   polygon_of = mesh.property_map<Face, std::int64_t>("f:polygon").first;  // the mesh may be a copy
   crust = crust_from_mesh(crust, mesh, polygon_of, fans, as_written, counts);
+  return counts;
+}
+
+}  // namespace
+
+EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progress) {
+  rotate_to_fan_corners(crust);
+  const Written as_written(crust.vertices);
+  const double clearance = clearance_of(crust.vertices);
+  std::size_t pairs_found = 0, near_found = 0;
+  const std::vector<std::int64_t> bad_polygons =
+      polygons_not_embedded(crust, as_written, clearance, pairs_found, near_found);
+  EmbeddingCounts counts{pairs_found, pairs_found, 0};
+  if (pairs_found == 0 && near_found == 0) {  // the polygons stand as they are, as written
+    for (Point& v : crust.vertices) v = as_written(v);
+    return counts;
+  }
+  if (progress) progress(Phase::Crust, 0.995);
+  // Crossings on more than 1 polygon in 50 are no local defect: CGAL's
+  // regions would grow over the whole crust. It is reported as it is.
+  if (!bad_polygons.empty() && bad_polygons.size() * 50 <= crust.faces.size())
+    counts = repair_crossings(crust, bad_polygons, pairs_found, as_written);
+  const PairsLeft left = separate_near_sheets(crust, as_written, clearance);
+  counts.pairs_found += near_found;
+  counts.pairs_left = left.meeting + left.near;
   return counts;
 }
 

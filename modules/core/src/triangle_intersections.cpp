@@ -251,6 +251,22 @@ class ExactTest {
     return CGAL::do_intersect(triangle(ta), triangle(tb));
   }
 
+  enum class Contact { kNone, kMeet, kNear };
+  // With a clearance, triangles sharing no corner that do not meet may
+  // still be near: closer than the clearance.
+  Contact contact(std::uint32_t a, std::uint32_t b, double clearance) const {
+    const auto& ta = triangles_[a];
+    const auto& tb = triangles_[b];
+    const bool share = std::any_of(ta.begin(), ta.end(), [&](Index v) {
+      return std::find(tb.begin(), tb.end(), v) != tb.end();
+    });
+    if (clearance <= 0 || share) return intersect(a, b) ? Contact::kMeet : Contact::kNone;
+    if (clear_of_plane(ta, tb, clearance) || clear_of_plane(tb, ta, clearance)) return Contact::kNone;
+    if (intersect(a, b)) return Contact::kMeet;
+    return CGAL::squared_distance(triangle(ta), triangle(tb)) < clearance * clearance ? Contact::kNear
+                                                                                     : Contact::kNone;
+  }
+
  private:
   K::Triangle_3 triangle(const std::array<Index, 3>& c) const {
     return {point(c[0]), point(c[1]), point(c[2])};
@@ -271,6 +287,19 @@ class ExactTest {
     const CGAL::Orientation a = CGAL::orientation(p, q, r, point(u[0]));
     return a != CGAL::COPLANAR && a == CGAL::orientation(p, q, r, point(u[1])) &&
            a == CGAL::orientation(p, q, r, point(u[2]));
+  }
+  // All of u farther than the clearance from t's plane, on one side (the
+  // rounding of the double test is far below any clearance used).
+  bool clear_of_plane(const std::array<Index, 3>& t, const std::array<Index, 3>& u, double clearance) const {
+    const Point& p = vertices_[t[0]];
+    const Point n = (vertices_[t[1]] - p).cross(vertices_[t[2]] - p);
+    const double margin = clearance * n.norm();
+    int above = 0, below = 0;
+    for (Index v : u) {
+      const double s = n.dot(vertices_[v] - p);
+      above += s > margin, below += s < -margin;
+    }
+    return above == 3 || below == 3;
   }
   static Index third(const std::array<Index, 3>& c, const std::array<Index, 3>& other) {
     for (Index v : c)
@@ -438,12 +467,17 @@ std::vector<std::uint32_t> coarse_triangles(const std::vector<std::uint32_t>& li
 
 std::vector<TriangleIndexPair> find_triangle_intersections(
     const std::vector<Point>& vertices, const std::vector<std::array<Index, 3>>& triangles,
-    const std::vector<std::uint8_t>* focus) {
+    const std::vector<std::uint8_t>* focus, double clearance, std::vector<TriangleIndexPair>* near) {
+  if (!near) clearance = 0;
   const auto in_focus = [&](std::uint32_t t) { return !focus || (*focus)[t]; };
   const ExactTest exact(vertices, triangles);
   std::vector<Box> boxes;
   std::vector<TriangleIndexPair> pairs;
   std::vector<std::uint32_t> live = live_triangles(vertices, triangles, exact, boxes, pairs);
+  if (near) near->clear();
+  if (clearance > 0)  // the boxes of near triangles overlap
+    for (Box& b : boxes)
+      for (int k = 0; k < 3; ++k) b.lo[k] -= clearance / 2, b.hi[k] += clearance / 2;
   if (focus) {
     pairs.erase(std::remove_if(pairs.begin(), pairs.end(), [&](auto p) { return !in_focus(p.first); }),
                 pairs.end());
@@ -466,9 +500,10 @@ std::vector<TriangleIndexPair> find_triangle_intersections(
     const FloatBox& other = entry_boxes[j];
     if (!(box.focus || other.focus) || !overlap(box, other)) return;
     const std::uint32_t t = entries[j].triangle;
-    if (!exact.intersect(s, t)) return;
+    const ExactTest::Contact contact = exact.contact(s, t, clearance);
+    if (contact == ExactTest::Contact::kNone) return;
     const std::lock_guard<std::mutex> lock(found);
-    pairs.emplace_back(std::min(s, t), std::max(s, t));
+    (contact == ExactTest::Contact::kMeet ? pairs : *near).emplace_back(std::min(s, t), std::max(s, t));
   };
   parallel_range(0, cells.size(), [&](std::size_t c) { test_cell(cells[c], table, entries, entry_boxes, test); });
   const std::vector<std::uint32_t> coarse = coarse_triangles(live, level, plan);
@@ -477,6 +512,7 @@ std::vector<TriangleIndexPair> find_triangle_intersections(
     test_from_above(FloatBox(boxes[u], in_focus(u)), u, boxes[u], level[u], grid, plan, table, test);
   });
   std::sort(pairs.begin(), pairs.end());
+  if (near) std::sort(near->begin(), near->end());
   return pairs;
 }
 

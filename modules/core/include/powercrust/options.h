@@ -139,13 +139,17 @@ struct Options {
   // triangles that cross, touch other than along shared edges and vertices,
   // or have no area: exact predicates, a grid broad phase (the same pairs
   // as CGAL Polygon Mesh Processing's self_intersections, about 3 times
-  // faster). Where any do, CGAL's local repair (remove_self_intersections,
-  // genus kept) replaces the faces around them, first on the double
-  // coordinates, then on the floats, each pass checked again against the
-  // rest; the polygons it touched become triangles. A crust with crossings
-  // on more than 1 polygon in 50 is left as it is (and counted). Where
-  // float would crush the shape (a float step above 1e-6 of the diagonal)
-  // the doubles are kept and checked. false = the crust as extracted.
+  // faster). Where any do, CGAL's local repair (remove_self_intersections)
+  // replaces the faces around them, first on the double coordinates, then
+  // on the floats, each pass checked again against the rest and undone if
+  // it did not help; passes that may cut a handle through a crossing come
+  // last. The polygons it touched become triangles. Triangles that share no
+  // corner and come within 2e-9 of the diagonal (touching, to a tolerance)
+  // are then pushed apart by a few float steps, where that makes no new
+  // contact. A crust with crossings on more than 1 polygon in 50 is left as
+  // it is (and counted). Where float would crush the shape (a float step
+  // above 1e-6 of the diagonal) the doubles are kept and checked.
+  // false = the crust as extracted.
   bool repair_self_intersections = true;
 
   // Worker threads (oneTBB); 0 = all hardware threads. The noise handling

@@ -21,8 +21,13 @@ using TriangleIndexPair = std::pair<std::uint32_t, std::uint32_t>;
 // worker threads. With `focus` (a flag per triangle), only the pairs with
 // at least one flagged triangle: after a local change, the changed
 // triangles against all.
+//
+// With `near`, also the pairs that share no corner, do not meet, and come
+// closer than `clearance`: two sheets of the surface that float rounding
+// or a tolerance-based check would take for touching.
 std::vector<TriangleIndexPair> find_triangle_intersections(
     const std::vector<Point>& vertices, const std::vector<std::array<Index, 3>>& triangles,
-    const std::vector<std::uint8_t>* focus = nullptr);
+    const std::vector<std::uint8_t>* focus = nullptr, double clearance = 0,
+    std::vector<TriangleIndexPair>* near = nullptr);
 
 }  // namespace powercrust::internal
