@@ -11,6 +11,7 @@
 #include "powercrust/surface_check.h"
 #include "self_intersections.h"
 #include "shapes.h"
+#include "surface_distance.h"
 
 namespace powercrust::test {
 namespace {

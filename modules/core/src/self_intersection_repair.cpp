@@ -9,9 +9,11 @@
 #include <cmath>
 #include <deque>
 #include <set>
+#include <tuple>
 #include <vector>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
@@ -277,6 +279,14 @@ std::vector<std::pair<Face, Face>> repair_pass(Mesh& mesh, const std::vector<Fac
   return bad_pairs(mesh, before, faces);
 }
 
+// A pass that may cut handles may also cut the surface in two: it is
+// undone then.
+std::size_t components(const Mesh& mesh) {
+  std::vector<std::uint32_t> component(mesh.number_of_faces() + mesh.number_of_removed_faces());
+  const auto map = CGAL::make_property_map(component);
+  return PMP::connected_components(mesh, map);
+}
+
 // The first pass runs on the doubles (in floats it often fails: features
 // a few float steps long have no room); then passes on the floats for what
 // rounding made, on wider regions. A pass that leaves as many pairs as it
@@ -299,11 +309,12 @@ EmbeddingCounts repair(Mesh& mesh, const std::vector<Face>& bad_faces, std::size
     round_as_written(mesh, as_written);
     return counts;
   }
+  const std::size_t components_before = components(mesh);
   for (int round = 0, effort = 0, stalls = 0; round < 10 && !pairs.empty(); ++round) {
     const Mesh kept = mesh;
     std::vector<std::pair<Face, Face>> left =
         repair_pass(mesh, faces_of(pairs), 2 + 2 * (round % 4), kEfforts[effort], snapshot(mesh), as_written);
-    if (left.size() < pairs.size()) {
+    if (left.size() < pairs.size() && (kEfforts[effort].keep_genus || components(mesh) <= components_before)) {
       pairs = std::move(left);
       continue;
     }
@@ -524,6 +535,27 @@ bool share_a_corner(const WrittenTriangles& w, const TriangleIndexPair& p) {
   return std::any_of(a.begin(), a.end(), [&](Index v) { return std::find(b.begin(), b.end(), v) != b.end(); });
 }
 
+// The meeting and near pairs after some corners moved: the pairs before
+// among unmoved triangles, and those of the moved triangles found anew.
+std::pair<std::vector<TriangleIndexPair>, std::vector<TriangleIndexPair>> contacts_after_move(
+    const WrittenTriangles& before, const WrittenTriangles& after, const std::vector<TriangleIndexPair>& meeting,
+    const std::vector<TriangleIndexPair>& near, double clearance) {
+  std::vector<std::uint8_t> moved(after.triangles.size(), 0);
+  for (std::size_t t = 0; t < moved.size(); ++t)
+    for (Index v : after.triangles[t]) moved[t] |= after.points[v] != before.points[v];
+  std::vector<TriangleIndexPair> near_now;
+  std::vector<TriangleIndexPair> meet_now =
+      find_triangle_intersections(after.points, after.triangles, &moved, clearance, &near_now);
+  const auto keep_unmoved = [&](const std::vector<TriangleIndexPair>& old, std::vector<TriangleIndexPair>& now) {
+    for (const TriangleIndexPair& p : old)
+      if (!moved[p.first] && !moved[p.second]) now.push_back(p);
+    std::sort(now.begin(), now.end());
+  };
+  keep_unmoved(meeting, meet_now);
+  keep_unmoved(near, near_now);
+  return {std::move(meet_now), std::move(near_now)};
+}
+
 struct PairsLeft {
   std::size_t meeting = 0, near = 0;
 };
@@ -552,7 +584,7 @@ PairsLeft separate_near_sheets(Crust& crust, const Written& as_written, double c
     for (int attempt = 0; attempt < 3 && !helped; ++attempt) {
       WrittenTriangles trial = w;
       trial.points = moved_corners(crust.vertices, w, movable, away, chosen, as_written);
-      meet = find_triangle_intersections(trial.points, trial.triangles, nullptr, clearance, &left);
+      std::tie(meet, left) = contacts_after_move(w, trial, meeting, near, clearance);
       const bool new_contact = std::any_of(meet.begin(), meet.end(), [&](const TriangleIndexPair& p) {
         return !std::binary_search(meeting.begin(), meeting.end(), p);
       });
