@@ -134,6 +134,24 @@ struct Options {
   // triangle pairs 474 at 1e-7, 0 at 1e-5, 7 at 1e-4. Range [0, 1e-3].
   double weld_tolerance = 1e-5;
 
+  // The crust as written out (float coordinates, each polygon fanned from
+  // the corner whose fan has the best worst triangle) is checked for
+  // triangles that cross, touch other than along shared edges and vertices,
+  // or have no area: exact predicates, a grid broad phase (the same pairs
+  // as CGAL Polygon Mesh Processing's self_intersections, about 3 times
+  // faster). Where any do, CGAL's local repair (remove_self_intersections)
+  // replaces the faces around them, first on the double coordinates, then
+  // on the floats, each pass checked again against the rest and undone if
+  // it did not help; passes that may cut a handle through a crossing come
+  // last. The polygons it touched become triangles. Triangles that share no
+  // corner and come within 2e-9 of the diagonal (touching, to a tolerance)
+  // are then pushed apart by a few float steps, where that makes no new
+  // contact. A crust with crossings on more than 1 polygon in 50 is left as
+  // it is (and counted). Where float would crush the shape (a float step
+  // above 1e-6 of the diagonal) the doubles are kept and checked.
+  // false = the crust as extracted.
+  bool repair_self_intersections = true;
+
   // Worker threads (oneTBB); 0 = all hardware threads. The noise handling
   // (CGAL's point-set processing) and the per-cell and per-sample passes of
   // the poles step run in parallel; the result is the same for any number.

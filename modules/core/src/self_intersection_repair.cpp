@@ -1,0 +1,645 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The last step of the crust: make the surface as written out embedded.
+// In exact arithmetic the boundary of a union of power cells cannot cross
+// itself; rounded power vertices, welded clusters and the float coordinates
+// of the output formats can make nearly flat or nearly touching faces do
+// so. The test runs on exactly what is written (float coordinates, the fan
+// triangulation of each polygon) with exact predicates.
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <set>
+#include <tuple>
+#include <vector>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+
+#include "internal/crust_cleanup.h"
+#include "internal/parallel_blocks.h"
+#include "internal/self_intersection_repair.h"
+#include "internal/triangle_intersections.h"
+
+namespace powercrust::internal {
+namespace {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P3 = K::Point_3;
+using Mesh = CGAL::Surface_mesh<P3>;
+using Face = Mesh::Face_index;
+using Halfedge = Mesh::Halfedge_index;
+using VertexIndex = Mesh::Vertex_index;
+using PolygonMap = Mesh::Property_map<Face, std::int64_t>;
+
+// Float, when every coordinate fits; the doubles otherwise. (The float
+// goes through memory: GCC 12 at -O3 was seen to drop the round trip.)
+double float_rounded(double x) {
+  volatile float f = static_cast<float>(x);
+  const double r = f;
+  return std::isfinite(r) ? r : x;
+}
+
+// The coordinates as the output formats hold them: float, unless float
+// would crush the shape (a float step above 1e-6 of its diagonal, as far
+// from the origin); then the doubles stay, and so does this check on them.
+class Written {
+ public:
+  explicit Written(const std::vector<Point>& vertices) {
+    Eigen::AlignedBox3d box;
+    for (const Point& v : vertices) box.extend(v);
+    const double far = std::max(box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff());
+    step_ = std::ldexp(far, -23);
+    floats_ = !box.isEmpty() && step_ <= 1e-6 * box.diagonal().norm();
+  }
+  Point operator()(const Point& p) const {
+    return floats_ ? Point(float_rounded(p.x()), float_rounded(p.y()), float_rounded(p.z())) : p;
+  }
+  P3 operator()(const P3& p) const {
+    return floats_ ? P3(float_rounded(p.x()), float_rounded(p.y()), float_rounded(p.z())) : p;
+  }
+  // The longest step between two written coordinates (0 for doubles).
+  double step() const { return floats_ ? step_ : 0.0; }
+
+ private:
+  bool floats_ = true;
+  double step_ = 0;
+};
+
+// Twice the area over the squared longest edge: 0 for a flat triangle.
+double shape_quality(const Point& a, const Point& b, const Point& c) {
+  const double longest =
+      std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+  return longest > 0 ? (b - a).cross(c - a).norm() / longest : 0.0;
+}
+
+// The corner whose fan has the best worst triangle: a polygon with several
+// corners on one straight side fans into slivers from its other corners.
+std::uint32_t best_fan_corner(const std::vector<Point>& p, const Index* c, std::uint32_t n) {
+  std::uint32_t best = 0;
+  double best_quality = -1;
+  for (std::uint32_t s = 0; s < n && n > 3; ++s) {
+    double worst = INFINITY;
+    for (std::uint32_t k = 1; k + 1 < n; ++k)
+      worst = std::min(worst, shape_quality(p[c[s]], p[c[(s + k) % n]], p[c[(s + k + 1) % n]]));
+    if (worst > best_quality) best_quality = worst, best = s;
+  }
+  return best;
+}
+
+// Splits off the fan triangles (apex, v_k, v_k+1), apex = target(to_apex).
+void fan_face(Mesh& mesh, Halfedge to_apex, std::uint32_t degree, std::int64_t polygon,
+              PolygonMap& polygon_of) {
+  for (std::uint32_t k = 0; k + 3 < degree; ++k) {
+    const Halfedge h = CGAL::Euler::split_face(to_apex, mesh.next(mesh.next(to_apex)), mesh);
+    polygon_of[mesh.face(h)] = polygon_of[mesh.face(mesh.opposite(h))] = polygon;
+  }
+}
+
+// Each polygon starts at its best fan corner, as written out.
+void rotate_to_fan_corners(Crust& crust) {
+  parallel_range(0, crust.faces.size(), [&](std::size_t f) {
+    Index* c = crust.faces.indices.data() + crust.faces.offsets[f];
+    const std::uint32_t n = crust.faces.degree(f);
+    std::rotate(c, c + best_fan_corner(crust.vertices, c, n), c + n);
+  });
+}
+
+// The crust as a triangle mesh, each triangle tagged with its polygon;
+// false if a polygon does not fit a manifold mesh (never for a cleaned
+// crust). All polygons go in before any is split: a fan diagonal may join
+// two corners that another polygon joins by an edge.
+bool build_mesh(const Crust& crust, Mesh& mesh, PolygonMap& polygon_of) {
+  for (const Point& v : crust.vertices) mesh.add_vertex(P3(v.x(), v.y(), v.z()));
+  std::vector<VertexIndex> corners;
+  std::vector<Face> faces;
+  for (std::size_t f = 0; f < crust.faces.size(); ++f) {
+    corners.clear();
+    for (const Index* c = crust.faces.begin(f); c != crust.faces.end(f); ++c)
+      corners.push_back(VertexIndex(*c));
+    const Face face = mesh.add_face(corners);
+    if (face == Mesh::null_face()) return false;
+    polygon_of[face] = static_cast<std::int64_t>(f);
+    faces.push_back(face);
+  }
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    // The halfedge into the polygon's first corner, its fan's apex.
+    Halfedge to_apex = mesh.halfedge(faces[f]);
+    while (mesh.target(to_apex) != VertexIndex(*crust.faces.begin(f))) to_apex = mesh.next(to_apex);
+    fan_face(mesh, to_apex, crust.faces.degree(f), static_cast<std::int64_t>(f), polygon_of);
+  }
+  return true;
+}
+
+// The mesh's corners and points as they stand, to tell afterwards which
+// triangles a repair changed.
+struct MeshSnapshot {
+  std::vector<P3> points;
+  std::vector<std::array<VertexIndex, 3>> corners;  // per face slot
+};
+
+std::array<VertexIndex, 3> corners_of(const Mesh& mesh, Face f) {
+  const Halfedge h = mesh.halfedge(f);
+  return {mesh.source(h), mesh.target(h), mesh.target(mesh.next(h))};
+}
+
+MeshSnapshot snapshot(const Mesh& mesh) {
+  MeshSnapshot s{{mesh.points().begin(), mesh.points().end()}, {}};
+  s.corners.resize(mesh.number_of_faces() + mesh.number_of_removed_faces());
+  for (Face f : mesh.faces()) s.corners[f] = corners_of(mesh, f);
+  return s;
+}
+
+bool unchanged(const Mesh& mesh, Face f, const MeshSnapshot& before) {
+  if (std::size_t(f) >= before.corners.size() || before.corners[f] != corners_of(mesh, f)) return false;
+  for (VertexIndex v : before.corners[f])
+    if (std::size_t(v) >= before.points.size() || mesh.point(v) != before.points[v]) return false;
+  return true;
+}
+
+// The pairs of the mesh's triangles that cross or touch, found among the
+// triangles changed since `before` and the suspects (all other pairs were
+// clean then).
+std::vector<std::pair<Face, Face>> bad_pairs(const Mesh& mesh, const MeshSnapshot& before,
+                                             const std::vector<Face>& suspects) {
+  std::vector<Point> points;
+  points.reserve(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
+  for (const P3& p : mesh.points()) points.emplace_back(p.x(), p.y(), p.z());
+  std::vector<Face> faces;
+  std::vector<std::array<Index, 3>> triangles;
+  std::vector<std::uint8_t> suspect(mesh.number_of_faces() + mesh.number_of_removed_faces(), 0);
+  for (Face f : suspects) suspect[f] = 1;
+  std::vector<std::uint8_t> focus;
+  for (Face f : mesh.faces()) {
+    faces.push_back(f);
+    const auto c = corners_of(mesh, f);
+    triangles.push_back({Index(c[0]), Index(c[1]), Index(c[2])});
+    focus.push_back(suspect[f] || !unchanged(mesh, f, before));
+  }
+  std::vector<std::pair<Face, Face>> pairs;
+  for (const auto& [a, b] : find_triangle_intersections(points, triangles, &focus))
+    pairs.emplace_back(faces[a], faces[b]);
+  return pairs;
+}
+
+// The crust's triangles as written: float corners, each polygon's fan.
+struct WrittenTriangles {
+  std::vector<Point> points;
+  std::vector<std::array<Index, 3>> triangles;
+  std::vector<std::int64_t> polygon_of;
+};
+
+WrittenTriangles written_triangles(const Crust& crust, const Written& as_written) {
+  WrittenTriangles w;
+  w.points.resize(crust.vertices.size());
+  parallel_range(0, w.points.size(), [&](std::size_t v) { w.points[v] = as_written(crust.vertices[v]); });
+  for (std::size_t f = 0; f < crust.faces.size(); ++f) {
+    const Index* c = crust.faces.begin(f);
+    for (std::uint32_t k = 1; k + 1 < crust.faces.degree(f); ++k) {
+      w.triangles.push_back({c[0], c[k], c[k + 1]});
+      w.polygon_of.push_back(std::int64_t(f));
+    }
+  }
+  return w;
+}
+
+// Sheets of the surface closer than this are pushed apart: 2e-9 of the
+// diagonal, twice the tolerance of the project's evaluation tools for
+// touching triangles (below a float step for coordinates far out).
+double clearance_of(const std::vector<Point>& vertices) {
+  Eigen::AlignedBox3d box;
+  for (const Point& v : vertices) box.extend(v);
+  return box.isEmpty() ? 0.0 : 2e-9 * box.diagonal().norm();
+}
+
+// The polygons of the crust, as written, with a triangle that crosses or
+// touches another; the number of such pairs, and of near pairs (closer
+// than the clearance, not touching).
+std::vector<std::int64_t> polygons_not_embedded(const Crust& crust, const Written& as_written,
+                                                double clearance, std::size_t& pairs_found,
+                                                std::size_t& near_found) {
+  const WrittenTriangles w = written_triangles(crust, as_written);
+  std::vector<std::int64_t> polygons;
+  std::vector<TriangleIndexPair> near;
+  const std::vector<TriangleIndexPair> pairs =
+      find_triangle_intersections(w.points, w.triangles, nullptr, clearance, &near);
+  pairs_found = pairs.size();
+  near_found = near.size();
+  for (const auto& [a, b] : pairs)
+    polygons.push_back(w.polygon_of[a]), polygons.push_back(w.polygon_of[b]);
+  std::sort(polygons.begin(), polygons.end());
+  polygons.erase(std::unique(polygons.begin(), polygons.end()), polygons.end());
+  return polygons;
+}
+
+// The faces given and those up to rings faces away (by edges).
+std::set<Face> region_around(const Mesh& mesh, std::vector<Face> front, int rings) {
+  std::set<Face> region(front.begin(), front.end());
+  for (int r = 0; r < rings; ++r) {
+    std::vector<Face> next;
+    for (Face f : front)
+      for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+        const Face g = mesh.face(mesh.opposite(h));
+        if (g != Mesh::null_face() && region.insert(g).second) next.push_back(g);
+      }
+    front = std::move(next);
+  }
+  return region;
+}
+
+std::vector<Face> faces_of(const std::vector<std::pair<Face, Face>>& pairs) {
+  std::vector<Face> faces;
+  for (const auto& [a, b] : pairs) faces.push_back(a), faces.push_back(b);
+  return faces;
+}
+
+void round_as_written(Mesh& mesh, const Written& as_written) {
+  for (VertexIndex v : mesh.vertices()) mesh.point(v) = as_written(mesh.point(v));
+}
+
+// How hard a pass of CGAL's repair tries: its region grows this many
+// steps, and may or may not cut a handle through a crossing.
+struct PassEffort {
+  int growth_steps;
+  bool keep_genus;
+};
+
+// One pass of CGAL's repair around the faces, then back to float; the
+// pairs left, found among the triangles the pass changed.
+std::vector<std::pair<Face, Face>> repair_pass(Mesh& mesh, const std::vector<Face>& faces, int rings,
+                                               PassEffort effort, const MeshSnapshot& before,
+                                               const Written& as_written) {
+  PMP::experimental::remove_self_intersections(
+      region_around(mesh, faces, rings), mesh,
+      CGAL::parameters::preserve_genus(effort.keep_genus).number_of_iterations(effort.growth_steps));
+  round_as_written(mesh, as_written);
+  return bad_pairs(mesh, before, faces);
+}
+
+// A pass that may cut handles may also cut the surface in two: it is
+// undone then.
+std::size_t components(const Mesh& mesh) {
+  std::vector<std::uint32_t> component(mesh.number_of_faces() + mesh.number_of_removed_faces());
+  const auto map = CGAL::make_property_map(component);
+  return PMP::connected_components(mesh, map);
+}
+
+// The first pass runs on the doubles (in floats it often fails: features
+// a few float steps long have no room); then passes on the floats for what
+// rounding made, on wider regions. A pass that leaves as many pairs as it
+// met is undone, and the next one tries harder: one growth step, then
+// three (up to 26 s a pass on a small region where nothing clears, as on
+// Berger daratech or two partial bunny scans: so only where cheap passes
+// helped at all), then three that may cut a handle through the crossing
+// (daratech: 91 pairs left otherwise). Two undone passes of that kind end
+// the repair.
+EmbeddingCounts repair(Mesh& mesh, const std::vector<Face>& bad_faces, std::size_t pairs_found,
+                       const Written& as_written) {
+  constexpr PassEffort kEfforts[] = {{1, true}, {3, true}, {3, false}};
+  EmbeddingCounts counts{pairs_found, pairs_found, 0};
+  MeshSnapshot before = snapshot(mesh);
+  for (P3& p : before.points) p = as_written(p);
+  const Mesh original = mesh;
+  std::vector<std::pair<Face, Face>> pairs = repair_pass(mesh, bad_faces, 2, kEfforts[0], before, as_written);
+  if (pairs.size() >= pairs_found) {  // undone: the crust as it was, as written
+    mesh = original;
+    round_as_written(mesh, as_written);
+    return counts;
+  }
+  const std::size_t components_before = components(mesh);
+  for (int round = 0, effort = 0, stalls = 0; round < 10 && !pairs.empty(); ++round) {
+    const Mesh kept = mesh;
+    std::vector<std::pair<Face, Face>> left =
+        repair_pass(mesh, faces_of(pairs), 2 + 2 * (round % 4), kEfforts[effort], snapshot(mesh), as_written);
+    if (left.size() < pairs.size() && (kEfforts[effort].keep_genus || components(mesh) <= components_before)) {
+      pairs = std::move(left);
+      continue;
+    }
+    mesh = kept;
+    if (effort == 2 && ++stalls == 2) break;
+    effort = std::min(effort + 1, 2);
+  }
+  counts.pairs_left = pairs.size();
+  return counts;
+}
+
+std::array<Index, 3> triangle_corners(const Mesh& mesh, Face f) {
+  const Halfedge h = mesh.halfedge(f);
+  return {Index(mesh.target(mesh.prev(h))), Index(mesh.target(h)),
+          Index(mesh.target(mesh.next(h)))};
+}
+
+// Faces the repair made get the poles of a face next to them.
+void tag_new_faces(const Mesh& mesh, PolygonMap& polygon_of) {
+  std::deque<Face> untagged;
+  for (Face f : mesh.faces())
+    if (polygon_of[f] < 0) untagged.push_back(f);
+  for (std::size_t stall = 0; !untagged.empty() && stall <= untagged.size(); ++stall) {
+    const Face f = untagged.front();
+    untagged.pop_front();
+    for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+      const Face g = mesh.face(mesh.opposite(h));
+      if (g != Mesh::null_face() && polygon_of[g] >= 0) polygon_of[f] = polygon_of[g];
+    }
+    if (polygon_of[f] >= 0) stall = 0;
+    else untagged.push_back(f);
+  }
+}
+
+// Each polygon's fan triangles as built: polygon p has faces
+// [first[p], first[p + 1]) of face and corners.
+struct Fans {
+  std::vector<std::uint32_t> first;
+  std::vector<Face> face;
+  std::vector<std::array<Index, 3>> corners;
+};
+
+Fans record_fans(const Mesh& mesh, const PolygonMap& polygon_of, std::size_t polygons) {
+  Fans fans;
+  fans.first.assign(polygons + 1, 0);
+  for (Face f : mesh.faces()) ++fans.first[polygon_of[f] + 1];
+  for (std::size_t p = 0; p < polygons; ++p) fans.first[p + 1] += fans.first[p];
+  std::vector<std::uint32_t> next(fans.first.begin(), fans.first.end() - 1);
+  fans.face.resize(fans.first.back());
+  fans.corners.resize(fans.first.back());
+  for (Face f : mesh.faces()) {
+    const std::uint32_t slot = next[polygon_of[f]]++;
+    fans.face[slot] = f;
+    fans.corners[slot] = triangle_corners(mesh, f);
+  }
+  return fans;
+}
+
+bool same_triangle(std::array<Index, 3> a, const std::array<Index, 3>& b) {
+  for (int r = 0; r < 3; ++r, std::rotate(a.begin(), a.begin() + 1, a.end()))
+    if (a == b) return true;
+  return false;
+}
+
+// Per polygon: its fan is still in the mesh, on vertices the repair left
+// where they were.
+std::vector<std::uint8_t> whole_polygons(const Crust& before, const Mesh& mesh, const Fans& fans,
+                                         const Written& as_written) {
+  std::vector<std::uint8_t> moved(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), 1);
+  for (VertexIndex v : mesh.vertices())
+    if (std::size_t(v) < before.vertices.size()) {
+      const Point p = as_written(before.vertices[v]);
+      moved[v] = mesh.point(v) != P3(p.x(), p.y(), p.z());
+    }
+  std::vector<std::uint8_t> whole(before.faces.size(), 1);
+  for (std::size_t p = 0; p < before.faces.size(); ++p) {
+    for (std::uint32_t t = fans.first[p]; t < fans.first[p + 1] && whole[p]; ++t) {
+      const Face f = fans.face[t];
+      whole[p] = !mesh.is_removed(f) && same_triangle(triangle_corners(mesh, f), fans.corners[t]);
+    }
+    for (const Index* c = before.faces.begin(p); c != before.faces.end(p) && whole[p]; ++c)
+      whole[p] = !moved[*c];
+  }
+  return whole;
+}
+
+// Polygons untouched by the repair are kept whole; every other face of the
+// mesh is written as a triangle with the poles of its polygon (or, if the
+// repair made it, of a face next to it).
+Crust crust_from_mesh(const Crust& before, const Mesh& mesh, PolygonMap& polygon_of,
+                      const Fans& fans, const Written& as_written, EmbeddingCounts& counts) {
+  const std::vector<std::uint8_t> whole = whole_polygons(before, mesh, fans, as_written);
+  std::vector<std::uint8_t> in_whole(mesh.number_of_faces() + mesh.number_of_removed_faces(), 0);
+  Crust out;
+  for (VertexIndex v : mesh.vertices()) {
+    if (out.vertices.size() <= std::size_t(v)) out.vertices.resize(std::size_t(v) + 1);
+    out.vertices[v] = Point(mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z());
+  }
+  for (std::size_t p = 0; p < before.faces.size(); ++p) {
+    counts.faces_retriangulated += !whole[p];
+    if (!whole[p]) continue;
+    for (std::uint32_t t = fans.first[p]; t < fans.first[p + 1]; ++t) in_whole[fans.face[t]] = 1;
+    out.faces.add(before.faces.begin(p), before.faces.end(p));
+    out.inner_pole.push_back(before.inner_pole[p]);
+    out.outer_pole.push_back(before.outer_pole[p]);
+  }
+  tag_new_faces(mesh, polygon_of);
+  for (Face f : mesh.faces()) {
+    if (in_whole[f]) continue;
+    const auto t = triangle_corners(mesh, f);
+    out.faces.add(t.data(), t.data() + 3);
+    out.inner_pole.push_back(before.inner_pole[polygon_of[f]]);
+    out.outer_pole.push_back(before.outer_pole[polygon_of[f]]);
+  }
+  compact_vertices(out);
+  return out;
+}
+
+// The closest points of segments pq and rs (least squares on the two
+// parameters, clamped to the segments).
+std::pair<Point, Point> closest_on_segments(const Point& p, const Point& q, const Point& r, const Point& s) {
+  const Point d1 = q - p, d2 = s - r, w = p - r;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), b = d1.dot(d2), c = d1.dot(w), f = d2.dot(w);
+  const double denominator = a * e - b * b;
+  double t1 = denominator > 0 ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
+  double t2 = e > 0 ? (b * t1 + f) / e : 0.0;
+  if (t2 < 0 || t2 > 1) {
+    t2 = std::clamp(t2, 0.0, 1.0);
+    t1 = a > 0 ? std::clamp((b * t2 - c) / a, 0.0, 1.0) : 0.0;
+  }
+  return {p + t1 * d1, r + t2 * d2};
+}
+
+// The closest points of two triangles that do not meet: of a corner and
+// the other triangle, or of two edges.
+std::pair<Point, Point> closest_points(const std::array<Point, 3>& t, const std::array<Point, 3>& u) {
+  const auto as_p3 = [](const Point& x) { return P3(x.x(), x.y(), x.z()); };
+  const K::Triangle_3 tt(as_p3(t[0]), as_p3(t[1]), as_p3(t[2])), tu(as_p3(u[0]), as_p3(u[1]), as_p3(u[2]));
+  const auto project = K().construct_projected_point_3_object();
+  std::pair<Point, Point> best;
+  double best_distance = INFINITY;
+  const auto consider = [&](const Point& x, const Point& y) {
+    if ((x - y).squaredNorm() < best_distance) best_distance = (x - y).squaredNorm(), best = {x, y};
+  };
+  for (int i = 0; i < 3; ++i) {
+    const P3 on_u = project(tu, as_p3(t[i])), on_t = project(tt, as_p3(u[i]));
+    consider(t[i], Point(on_u.x(), on_u.y(), on_u.z()));
+    consider(Point(on_t.x(), on_t.y(), on_t.z()), u[i]);
+    for (int j = 0; j < 3; ++j) {
+      const auto [x, y] = closest_on_segments(t[i], t[(i + 1) % 3], u[j], u[(j + 1) % 3]);
+      consider(x, y);
+    }
+  }
+  return best;
+}
+
+// The move of each pair: its two triangles apart along the line of their
+// closest points, each by half the distance.
+std::vector<Point> pair_moves(const WrittenTriangles& w, const std::vector<TriangleIndexPair>& near,
+                              double distance) {
+  std::vector<Point> away(near.size());
+  for (std::size_t i = 0; i < near.size(); ++i) {
+    const auto [a, b] = near[i];
+    std::array<Point, 3> ta, tb;
+    for (int k = 0; k < 3; ++k) ta[k] = w.points[w.triangles[a][k]], tb[k] = w.points[w.triangles[b][k]];
+    const auto [pa, pb] = closest_points(ta, tb);
+    away[i] = pa - pb;
+    if (!(away[i].norm() > 0)) {  // crossing: along a's normal, away from b's middle
+      const Point normal = (ta[1] - ta[0]).cross(ta[2] - ta[0]);
+      const Point between = (ta[0] + ta[1] + ta[2] - tb[0] - tb[1] - tb[2]) / 3;
+      away[i] = normal.dot(between) < 0 ? -normal : normal;
+    }
+    away[i] *= distance / 2 / away[i].norm();
+  }
+  return away;
+}
+
+// The crust's corners with the moves of the chosen pairs applied (a corner
+// in several pairs moves by their sum, at most 1.5 times one move), as
+// written.
+std::vector<Point> moved_corners(const std::vector<Point>& vertices, const WrittenTriangles& w,
+                                 const std::vector<TriangleIndexPair>& near, const std::vector<Point>& away,
+                                 const std::vector<std::uint8_t>& chosen, const Written& as_written) {
+  std::vector<Point> shift(vertices.size(), Point::Zero());
+  double longest = 0;
+  for (std::size_t i = 0; i < near.size(); ++i) {
+    if (!chosen[i]) continue;
+    longest = std::max(longest, away[i].norm());
+    for (int k = 0; k < 3; ++k) shift[w.triangles[near[i].first][k]] += away[i], shift[w.triangles[near[i].second][k]] -= away[i];
+  }
+  std::vector<Point> out = vertices;
+  for (std::size_t v = 0; v < out.size(); ++v) {
+    const double length = shift[v].norm();
+    if (length > 0) out[v] = as_written(out[v] + shift[v] * std::min(1.0, 1.5 * longest / length));
+  }
+  return out;
+}
+
+// Pairs whose moved corners are corners of a triangle in a new contact
+// are moved no more.
+void unchoose_contacts(const std::vector<TriangleIndexPair>& meet, const std::vector<TriangleIndexPair>& before,
+                       const WrittenTriangles& w, const std::vector<TriangleIndexPair>& near,
+                       std::vector<std::uint8_t>& chosen) {
+  std::vector<std::uint8_t> in_contact(w.points.size(), 0);
+  for (const TriangleIndexPair& p : meet)
+    if (!std::binary_search(before.begin(), before.end(), p))
+      for (std::uint32_t t : {p.first, p.second})
+        for (Index v : w.triangles[t]) in_contact[v] = 1;
+  for (std::size_t i = 0; i < near.size(); ++i)
+    for (std::uint32_t t : {near[i].first, near[i].second})
+      for (Index v : w.triangles[t])
+        if (in_contact[v]) chosen[i] = 0;
+}
+
+bool share_a_corner(const WrittenTriangles& w, const TriangleIndexPair& p) {
+  const auto& a = w.triangles[p.first];
+  const auto& b = w.triangles[p.second];
+  return std::any_of(a.begin(), a.end(), [&](Index v) { return std::find(b.begin(), b.end(), v) != b.end(); });
+}
+
+// The meeting and near pairs after some corners moved: the pairs before
+// among unmoved triangles, and those of the moved triangles found anew.
+std::pair<std::vector<TriangleIndexPair>, std::vector<TriangleIndexPair>> contacts_after_move(
+    const WrittenTriangles& before, const WrittenTriangles& after, const std::vector<TriangleIndexPair>& meeting,
+    const std::vector<TriangleIndexPair>& near, double clearance) {
+  std::vector<std::uint8_t> moved(after.triangles.size(), 0);
+  for (std::size_t t = 0; t < moved.size(); ++t)
+    for (Index v : after.triangles[t]) moved[t] |= after.points[v] != before.points[v];
+  std::vector<TriangleIndexPair> near_now;
+  std::vector<TriangleIndexPair> meet_now =
+      find_triangle_intersections(after.points, after.triangles, &moved, clearance, &near_now);
+  const auto keep_unmoved = [&](const std::vector<TriangleIndexPair>& old, std::vector<TriangleIndexPair>& now) {
+    for (const TriangleIndexPair& p : old)
+      if (!moved[p.first] && !moved[p.second]) now.push_back(p);
+    std::sort(now.begin(), now.end());
+  };
+  keep_unmoved(meeting, meet_now);
+  keep_unmoved(near, near_now);
+  return {std::move(meet_now), std::move(near_now)};
+}
+
+struct PairsLeft {
+  std::size_t meeting = 0, near = 0;
+};
+
+// Two sheets that come closer than the clearance without touching (float
+// rounding puts a corner a fraction of a step from a plane), or cross by
+// less than a float step, are pushed apart. A pair whose move makes a new
+// contact is not moved; a few rounds while that helps. The crust is as
+// written on return.
+PairsLeft separate_near_sheets(Crust& crust, const Written& as_written, double clearance) {
+  for (Point& v : crust.vertices) v = as_written(v);
+  std::vector<TriangleIndexPair> near;
+  WrittenTriangles w = written_triangles(crust, as_written);
+  std::vector<TriangleIndexPair> meeting =
+      find_triangle_intersections(w.points, w.triangles, nullptr, clearance, &near);
+  const double distance = 2 * clearance + 2 * as_written.step();
+  for (int round = 0; round < 6; ++round) {
+    std::vector<TriangleIndexPair> movable = near;
+    for (const TriangleIndexPair& p : meeting)
+      if (p.first != p.second && !share_a_corner(w, p)) movable.push_back(p);
+    if (movable.empty()) break;
+    const std::vector<Point> away = pair_moves(w, movable, distance);
+    std::vector<std::uint8_t> chosen(movable.size(), 1);
+    std::vector<TriangleIndexPair> left, meet;
+    bool helped = false;
+    for (int attempt = 0; attempt < 3 && !helped; ++attempt) {
+      WrittenTriangles trial = w;
+      trial.points = moved_corners(crust.vertices, w, movable, away, chosen, as_written);
+      std::tie(meet, left) = contacts_after_move(w, trial, meeting, near, clearance);
+      const bool new_contact = std::any_of(meet.begin(), meet.end(), [&](const TriangleIndexPair& p) {
+        return !std::binary_search(meeting.begin(), meeting.end(), p);
+      });
+      if (!new_contact && meet.size() + left.size() < meeting.size() + near.size()) {
+        crust.vertices = trial.points, w = std::move(trial), helped = true;
+        break;
+      }
+      unchoose_contacts(meet, meeting, w, movable, chosen);
+    }
+    if (!helped) break;
+    near = std::move(left), meeting = std::move(meet);
+  }
+  return {meeting.size(), near.size()};
+}
+
+// CGAL's repair on the crossing polygons, in a triangle mesh of the crust;
+// the crust as written on return.
+EmbeddingCounts repair_crossings(Crust& crust, const std::vector<std::int64_t>& bad_polygons,
+                                 std::size_t pairs_found, const Written& as_written) {
+  Mesh mesh;
+  PolygonMap polygon_of = mesh.add_property_map<Face, std::int64_t>("f:polygon", -1).first;
+  if (!build_mesh(crust, mesh, polygon_of)) return {pairs_found, pairs_found, 0};
+  const Fans fans = record_fans(mesh, polygon_of, crust.faces.size());
+  std::vector<Face> bad_faces;
+  for (std::int64_t p : bad_polygons)
+    for (std::uint32_t t = fans.first[p]; t < fans.first[p + 1]; ++t) bad_faces.push_back(fans.face[t]);
+  EmbeddingCounts counts = repair(mesh, bad_faces, pairs_found, as_written);
+  polygon_of = mesh.property_map<Face, std::int64_t>("f:polygon").first;  // the mesh may be a copy
+  crust = crust_from_mesh(crust, mesh, polygon_of, fans, as_written, counts);
+  return counts;
+}
+
+}  // namespace
+
+EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progress) {
+  rotate_to_fan_corners(crust);
+  const Written as_written(crust.vertices);
+  const double clearance = clearance_of(crust.vertices);
+  std::size_t pairs_found = 0, near_found = 0;
+  const std::vector<std::int64_t> bad_polygons =
+      polygons_not_embedded(crust, as_written, clearance, pairs_found, near_found);
+  EmbeddingCounts counts{pairs_found, pairs_found, 0};
+  if (pairs_found == 0 && near_found == 0) {  // the polygons stand as they are, as written
+    for (Point& v : crust.vertices) v = as_written(v);
+    return counts;
+  }
+  if (progress) progress(Phase::Crust, 0.995);
+  // Crossings on more than 1 polygon in 50 are no local defect: CGAL's
+  // regions would grow over the whole crust. It is reported as it is.
+  if (!bad_polygons.empty() && bad_polygons.size() * 50 <= crust.faces.size())
+    counts = repair_crossings(crust, bad_polygons, pairs_found, as_written);
+  const PairsLeft left = separate_near_sheets(crust, as_written, clearance);
+  counts.pairs_found += near_found;
+  counts.pairs_left = left.meeting + left.near;
+  return counts;
+}
+
+}  // namespace powercrust::internal
