@@ -16,6 +16,7 @@ powercrust_module_library(core
   src/crust_extraction.cpp
   src/crust_cleanup.cpp
   src/triangle_intersections.cpp
+  src/crust_region.cpp
   src/self_intersection_repair.cpp
   src/intentional_holes.cpp
   src/offset_surface.cpp

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <set>
 #include <tuple>
 #include <vector>
@@ -19,6 +20,7 @@
 #include <CGAL/boost/graph/Euler_operations.h>
 
 #include "internal/crust_cleanup.h"
+#include "internal/crust_region.h"
 #include "internal/parallel_blocks.h"
 #include "internal/self_intersection_repair.h"
 #include "internal/triangle_intersections.h"
@@ -294,10 +296,10 @@ std::size_t components(const Mesh& mesh) {
 // three (up to 26 s a pass on a small region where nothing clears, as on
 // Berger daratech or two partial bunny scans: so only where cheap passes
 // helped at all), then three that may cut a handle through the crossing
-// (daratech: 91 pairs left otherwise). Two undone passes of that kind end
-// the repair.
+// (daratech: 91 pairs left otherwise; only on the whole surface). Two
+// undone passes of the hardest kind end the repair.
 EmbeddingCounts repair(Mesh& mesh, const std::vector<Face>& bad_faces, std::size_t pairs_found,
-                       const Written& as_written) {
+                       const Written& as_written, bool whole_surface) {
   constexpr PassEffort kEfforts[] = {{1, true}, {3, true}, {3, false}};
   EmbeddingCounts counts{pairs_found, pairs_found, 0};
   MeshSnapshot before = snapshot(mesh);
@@ -309,7 +311,8 @@ EmbeddingCounts repair(Mesh& mesh, const std::vector<Face>& bad_faces, std::size
     round_as_written(mesh, as_written);
     return counts;
   }
-  const std::size_t components_before = components(mesh);
+  const int last_effort = whole_surface ? 2 : 1;
+  const std::size_t components_before = whole_surface ? components(mesh) : 0;
   for (int round = 0, effort = 0, stalls = 0; round < 10 && !pairs.empty(); ++round) {
     const Mesh kept = mesh;
     std::vector<std::pair<Face, Face>> left =
@@ -319,8 +322,8 @@ EmbeddingCounts repair(Mesh& mesh, const std::vector<Face>& bad_faces, std::size
       continue;
     }
     mesh = kept;
-    if (effort == 2 && ++stalls == 2) break;
-    effort = std::min(effort + 1, 2);
+    if (effort == last_effort && ++stalls == 2) break;
+    effort = std::min(effort + 1, last_effort);
   }
   counts.pairs_left = pairs.size();
   return counts;
@@ -406,6 +409,8 @@ std::vector<std::uint8_t> whole_polygons(const Crust& before, const Mesh& mesh, 
 // repair made it, of a face next to it).
 Crust crust_from_mesh(const Crust& before, const Mesh& mesh, PolygonMap& polygon_of,
                       const Fans& fans, const Written& as_written, EmbeddingCounts& counts) {
+  // The mesh's vertex numbers are kept (for putting a region back); unused
+  // ones go with the region's.
   const std::vector<std::uint8_t> whole = whole_polygons(before, mesh, fans, as_written);
   std::vector<std::uint8_t> in_whole(mesh.number_of_faces() + mesh.number_of_removed_faces(), 0);
   Crust out;
@@ -429,7 +434,6 @@ Crust crust_from_mesh(const Crust& before, const Mesh& mesh, PolygonMap& polygon
     out.inner_pole.push_back(before.inner_pole[polygon_of[f]]);
     out.outer_pole.push_back(before.outer_pole[polygon_of[f]]);
   }
-  compact_vertices(out);
   return out;
 }
 
@@ -565,12 +569,17 @@ struct PairsLeft {
 // less than a float step, are pushed apart. A pair whose move makes a new
 // contact is not moved; a few rounds while that helps. The crust is as
 // written on return.
-PairsLeft separate_near_sheets(Crust& crust, const Written& as_written, double clearance) {
+// Only the polygons from `first_changed` on can have contacts (all of them
+// with 0).
+PairsLeft separate_near_sheets(Crust& crust, const Written& as_written, double clearance,
+                               std::size_t first_changed) {
   for (Point& v : crust.vertices) v = as_written(v);
   std::vector<TriangleIndexPair> near;
   WrittenTriangles w = written_triangles(crust, as_written);
-  std::vector<TriangleIndexPair> meeting =
-      find_triangle_intersections(w.points, w.triangles, nullptr, clearance, &near);
+  std::vector<std::uint8_t> changed(w.triangles.size());
+  for (std::size_t t = 0; t < changed.size(); ++t) changed[t] = std::size_t(w.polygon_of[t]) >= first_changed;
+  std::vector<TriangleIndexPair> meeting = find_triangle_intersections(
+      w.points, w.triangles, first_changed > 0 ? &changed : nullptr, clearance, &near);
   const double distance = 2 * clearance + 2 * as_written.step();
   for (int round = 0; round < 6; ++round) {
     std::vector<TriangleIndexPair> movable = near;
@@ -600,21 +609,52 @@ PairsLeft separate_near_sheets(Crust& crust, const Written& as_written, double c
   return {meeting.size(), near.size()};
 }
 
-// CGAL's repair on the crossing polygons, in a triangle mesh of the crust;
-// the crust as written on return.
-EmbeddingCounts repair_crossings(Crust& crust, const std::vector<std::int64_t>& bad_polygons,
-                                 std::size_t pairs_found, const Written& as_written) {
+// CGAL's repair on a part of the crust, as a triangle mesh; false if the
+// mesh could not be built or the repair reached the part's border.
+bool repair_part(const CrustRegion& region, const std::vector<std::int64_t>& bad_polygons, bool whole,
+                 std::size_t pairs_found, const Written& as_written, Crust& worked, EmbeddingCounts& counts) {
+  const Crust& part = region.part;
   Mesh mesh;
   PolygonMap polygon_of = mesh.add_property_map<Face, std::int64_t>("f:polygon", -1).first;
-  if (!build_mesh(crust, mesh, polygon_of)) return {pairs_found, pairs_found, 0};
-  const Fans fans = record_fans(mesh, polygon_of, crust.faces.size());
+  if (!build_mesh(part, mesh, polygon_of)) return false;
+  const Fans fans = record_fans(mesh, polygon_of, part.faces.size());
   std::vector<Face> bad_faces;
   for (std::int64_t p : bad_polygons)
     for (std::uint32_t t = fans.first[p]; t < fans.first[p + 1]; ++t) bad_faces.push_back(fans.face[t]);
-  EmbeddingCounts counts = repair(mesh, bad_faces, pairs_found, as_written);
+  counts = repair(mesh, bad_faces, pairs_found, as_written, whole);
   polygon_of = mesh.property_map<Face, std::int64_t>("f:polygon").first;  // the mesh may be a copy
-  crust = crust_from_mesh(crust, mesh, polygon_of, fans, as_written, counts);
-  return counts;
+  worked = crust_from_mesh(part, mesh, polygon_of, fans, as_written, counts);
+  std::vector<Point> written(part.vertices.size());
+  for (std::size_t v = 0; v < written.size(); ++v) written[v] = as_written(part.vertices[v]);
+  return border_kept(region, worked, written);
+}
+
+// The repair on the polygons up to 16 rings around the crossing ones
+// (passes grow at most 8 rings and 3 steps), so that its passes pay for a
+// small mesh; on all that is connected to them if it reached the border
+// or left pairs: cutting a handle needs the whole surface (in a part, a
+// handle through the border is none, and CGAL's cuts go wrong: Berger
+// daratech keeps 91 pairs).
+// The crust as written on return.
+EmbeddingCounts repair_crossings(Crust& crust, const std::vector<std::int64_t>& bad_polygons,
+                                 std::size_t pairs_found, const Written& as_written) {
+  for (int rings : {16, std::numeric_limits<int>::max()}) {
+    const CrustRegion region = cut_region(crust, bad_polygons, rings);
+    std::vector<std::int64_t> part_polygon(crust.faces.size(), -1), bad_in_part;
+    for (std::size_t f = 0, n = 0; f < crust.faces.size(); ++f)
+      if (region.in_region[f]) part_polygon[f] = std::int64_t(n++);
+    for (std::int64_t p : bad_polygons) bad_in_part.push_back(part_polygon[p]);
+    Crust worked;
+    EmbeddingCounts counts;
+    const bool whole = rings == std::numeric_limits<int>::max();
+    if (!repair_part(region, bad_in_part, whole, pairs_found, as_written, worked, counts)) continue;
+    if (!whole && counts.pairs_left > 0) continue;
+    crust = put_back(crust, region, worked);
+    for (Point& v : crust.vertices) v = as_written(v);
+    return counts;
+  }
+  for (Point& v : crust.vertices) v = as_written(v);
+  return {pairs_found, pairs_found, 0};
 }
 
 }  // namespace
@@ -634,9 +674,14 @@ EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progre
   if (progress) progress(Phase::Crust, 0.995);
   // Crossings on more than 1 polygon in 50 are no local defect: CGAL's
   // regions would grow over the whole crust. It is reported as it is.
+  const std::size_t polygons_before = crust.faces.size();
   if (!bad_polygons.empty() && bad_polygons.size() * 50 <= crust.faces.size())
     counts = repair_crossings(crust, bad_polygons, pairs_found, as_written);
-  const PairsLeft left = separate_near_sheets(crust, as_written, clearance);
+  // A repair that left no pair and followed no near pair leaves contacts,
+  // if any, only among the polygons it made (written last).
+  const std::size_t first_changed =
+      near_found == 0 && counts.pairs_left == 0 ? polygons_before - counts.faces_retriangulated : 0;
+  const PairsLeft left = separate_near_sheets(crust, as_written, clearance, first_changed);
   counts.pairs_found += near_found;
   counts.pairs_left = left.meeting + left.near;
   return counts;
