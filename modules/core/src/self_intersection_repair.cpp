@@ -292,32 +292,35 @@ std::size_t components(const Mesh& mesh) {
 // The first pass runs on the doubles (in floats it often fails: features
 // a few float steps long have no room); then passes on the floats for what
 // rounding made, on wider regions. A pass that leaves as many pairs as it
-// met is undone, and the next one tries harder: one growth step, then
-// three (up to 26 s a pass on a small region where nothing clears, as on
-// Berger daratech or two partial bunny scans: so only where cheap passes
-// helped at all), then three that may cut a handle through the crossing
-// (daratech: 91 pairs left otherwise; only on the whole surface). Two
-// undone passes of the hardest kind end the repair.
+// met is undone, and the next one tries harder: one growth step; then, on
+// the whole surface only, three that may cut a handle through the crossing
+// (Berger daratech: 91 pairs left otherwise), then three that keep the
+// genus. Two undone passes of the last kind end the repair.
 EmbeddingCounts repair(Mesh& mesh, const std::vector<Face>& bad_faces, std::size_t pairs_found,
                        const Written& as_written, bool whole_surface) {
-  constexpr PassEffort kEfforts[] = {{1, true}, {3, true}, {3, false}};
+  // Three steps that keep the genus took 15-31 s a pass where one that may
+  // cut a handle cleared all in 0.6 s (two bunny scans placed by the pose
+  // search): cutting comes first.
+  const std::vector<PassEffort> efforts =
+      whole_surface ? std::vector<PassEffort>{{1, true}, {3, false}, {3, true}} : std::vector<PassEffort>{{1, true}};
   EmbeddingCounts counts{pairs_found, pairs_found, 0};
   MeshSnapshot before = snapshot(mesh);
   for (P3& p : before.points) p = as_written(p);
   const Mesh original = mesh;
-  std::vector<std::pair<Face, Face>> pairs = repair_pass(mesh, bad_faces, 2, kEfforts[0], before, as_written);
+  std::vector<std::pair<Face, Face>> pairs = repair_pass(mesh, bad_faces, 2, efforts[0], before, as_written);
   if (pairs.size() >= pairs_found) {  // undone: the crust as it was, as written
     mesh = original;
     round_as_written(mesh, as_written);
     return counts;
   }
-  const int last_effort = whole_surface ? 2 : 1;
+  const std::size_t last_effort = efforts.size() - 1;
   const std::size_t components_before = whole_surface ? components(mesh) : 0;
-  for (int round = 0, effort = 0, stalls = 0; round < 10 && !pairs.empty(); ++round) {
+  std::size_t effort = 0;
+  for (int round = 0, stalls = 0; round < 10 && !pairs.empty(); ++round) {
     const Mesh kept = mesh;
     std::vector<std::pair<Face, Face>> left =
-        repair_pass(mesh, faces_of(pairs), 2 + 2 * (round % 4), kEfforts[effort], snapshot(mesh), as_written);
-    if (left.size() < pairs.size() && (kEfforts[effort].keep_genus || components(mesh) <= components_before)) {
+        repair_pass(mesh, faces_of(pairs), 2 + 2 * (round % 4), efforts[effort], snapshot(mesh), as_written);
+    if (left.size() < pairs.size() && (efforts[effort].keep_genus || components(mesh) <= components_before)) {
       pairs = std::move(left);
       continue;
     }
@@ -632,7 +635,7 @@ bool repair_part(const CrustRegion& region, const std::vector<std::int64_t>& bad
 // The repair on the polygons up to 16 rings around the crossing ones
 // (passes grow at most 8 rings and 3 steps), so that its passes pay for a
 // small mesh; on all that is connected to them if it reached the border
-// or left pairs: cutting a handle needs the whole surface (in a part, a
+// or stalled with pairs left: cutting a handle needs the whole surface (in a part, a
 // handle through the border is none, and CGAL's cuts go wrong: Berger
 // daratech keeps 91 pairs).
 // The crust as written on return.
@@ -648,7 +651,10 @@ EmbeddingCounts repair_crossings(Crust& crust, const std::vector<std::int64_t>& 
     EmbeddingCounts counts;
     const bool whole = rings == std::numeric_limits<int>::max();
     if (!repair_part(region, bad_in_part, whole, pairs_found, as_written, worked, counts)) continue;
-    if (!whole && counts.pairs_left > 0) continue;
+    // Pairs left after passes that helped: the whole surface may clear them
+    // by cutting a handle. (Passes that all failed would fail there too: two
+    // partial bunny scans.)
+    if (!whole && counts.pairs_left > 0 && counts.pairs_left < pairs_found) continue;
     crust = put_back(crust, region, worked);
     for (Point& v : crust.vertices) v = as_written(v);
     return counts;
