@@ -217,21 +217,30 @@ double clearance_of(const std::vector<Point>& vertices) {
   return box.isEmpty() ? 0.0 : 2e-9 * box.diagonal().norm();
 }
 
-// The polygons of the crust, as written, with a triangle that crosses or
-// touches another; the number of such pairs, and of near pairs (closer
-// than the clearance, not touching).
-std::vector<std::int64_t> polygons_not_embedded(const Crust& crust, const Written& as_written,
-                                                double clearance, std::size_t& pairs_found,
-                                                std::size_t& near_found) {
-  const WrittenTriangles w = written_triangles(crust, as_written);
+// The crust's triangles as written, and those of its pairs that meet or
+// are near (closer than the clearance, not touching); with first_changed
+// above 0, only the pairs with a triangle of the polygons from there on.
+struct Contacts {
+  WrittenTriangles written;
+  std::vector<TriangleIndexPair> meeting, near;
+};
+
+Contacts contacts_as_written(const Crust& crust, const Written& as_written, double clearance,
+                             std::size_t first_changed = 0) {
+  Contacts c{written_triangles(crust, as_written), {}, {}};
+  const WrittenTriangles& w = c.written;
+  std::vector<std::uint8_t> changed(w.triangles.size());
+  for (std::size_t t = 0; t < changed.size(); ++t) changed[t] = std::size_t(w.polygon_of[t]) >= first_changed;
+  c.meeting = find_triangle_intersections(w.points, w.triangles, first_changed > 0 ? &changed : nullptr,
+                                          clearance, &c.near);
+  return c;
+}
+
+// The polygons with a triangle in a meeting pair.
+std::vector<std::int64_t> polygons_not_embedded(const Contacts& c) {
   std::vector<std::int64_t> polygons;
-  std::vector<TriangleIndexPair> near;
-  const std::vector<TriangleIndexPair> pairs =
-      find_triangle_intersections(w.points, w.triangles, nullptr, clearance, &near);
-  pairs_found = pairs.size();
-  near_found = near.size();
-  for (const auto& [a, b] : pairs)
-    polygons.push_back(w.polygon_of[a]), polygons.push_back(w.polygon_of[b]);
+  for (const auto& [a, b] : c.meeting)
+    polygons.push_back(c.written.polygon_of[a]), polygons.push_back(c.written.polygon_of[b]);
   std::sort(polygons.begin(), polygons.end());
   polygons.erase(std::unique(polygons.begin(), polygons.end()), polygons.end());
   return polygons;
@@ -571,18 +580,11 @@ struct PairsLeft {
 // rounding puts a corner a fraction of a step from a plane), or cross by
 // less than a float step, are pushed apart. A pair whose move makes a new
 // contact is not moved; a few rounds while that helps. The crust is as
-// written on return.
-// Only the polygons from `first_changed` on can have contacts (all of them
-// with 0).
-PairsLeft separate_near_sheets(Crust& crust, const Written& as_written, double clearance,
-                               std::size_t first_changed) {
+// written on return. `start`: the contacts of the crust as it is.
+PairsLeft separate_near_sheets(Crust& crust, const Written& as_written, double clearance, Contacts start) {
   for (Point& v : crust.vertices) v = as_written(v);
-  std::vector<TriangleIndexPair> near;
-  WrittenTriangles w = written_triangles(crust, as_written);
-  std::vector<std::uint8_t> changed(w.triangles.size());
-  for (std::size_t t = 0; t < changed.size(); ++t) changed[t] = std::size_t(w.polygon_of[t]) >= first_changed;
-  std::vector<TriangleIndexPair> meeting = find_triangle_intersections(
-      w.points, w.triangles, first_changed > 0 ? &changed : nullptr, clearance, &near);
+  WrittenTriangles w = std::move(start.written);
+  std::vector<TriangleIndexPair> meeting = std::move(start.meeting), near = std::move(start.near);
   const double distance = 2 * clearance + 2 * as_written.step();
   for (int round = 0; round < 6; ++round) {
     std::vector<TriangleIndexPair> movable = near;
@@ -669,9 +671,8 @@ EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progre
   rotate_to_fan_corners(crust);
   const Written as_written(crust.vertices);
   const double clearance = clearance_of(crust.vertices);
-  std::size_t pairs_found = 0, near_found = 0;
-  const std::vector<std::int64_t> bad_polygons =
-      polygons_not_embedded(crust, as_written, clearance, pairs_found, near_found);
+  Contacts contacts = contacts_as_written(crust, as_written, clearance);
+  const std::size_t pairs_found = contacts.meeting.size(), near_found = contacts.near.size();
   EmbeddingCounts counts{pairs_found, pairs_found, 0};
   if (pairs_found == 0 && near_found == 0) {  // the polygons stand as they are, as written
     for (Point& v : crust.vertices) v = as_written(v);
@@ -680,14 +681,17 @@ EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progre
   if (progress) progress(Phase::Crust, 0.995);
   // Crossings on more than 1 polygon in 50 are no local defect: CGAL's
   // regions would grow over the whole crust. It is reported as it is.
+  const std::vector<std::int64_t> bad_polygons = polygons_not_embedded(contacts);
   const std::size_t polygons_before = crust.faces.size();
-  if (!bad_polygons.empty() && bad_polygons.size() * 50 <= crust.faces.size())
+  if (!bad_polygons.empty() && bad_polygons.size() * 50 <= crust.faces.size()) {
     counts = repair_crossings(crust, bad_polygons, pairs_found, as_written);
-  // A repair that left no pair and followed no near pair leaves contacts,
-  // if any, only among the polygons it made (written last).
-  const std::size_t first_changed =
-      near_found == 0 && counts.pairs_left == 0 ? polygons_before - counts.faces_retriangulated : 0;
-  const PairsLeft left = separate_near_sheets(crust, as_written, clearance, first_changed);
+    // A repair that left no pair and followed no near pair leaves contacts,
+    // if any, only among the polygons it made (written last).
+    const std::size_t first_changed =
+        near_found == 0 && counts.pairs_left == 0 ? polygons_before - counts.faces_retriangulated : 0;
+    contacts = contacts_as_written(crust, as_written, clearance, first_changed);
+  }
+  const PairsLeft left = separate_near_sheets(crust, as_written, clearance, std::move(contacts));
   counts.pairs_found += near_found;
   counts.pairs_left = left.meeting + left.near;
   return counts;
