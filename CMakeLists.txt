@@ -43,11 +43,22 @@ find_package(CGAL REQUIRED)
 # without it that runs on one.
 find_package(TBB QUIET CONFIG)
 include(CGAL_TBB_support)
+# Every target that includes a CGAL header links powercrust_cgal, never
+# CGAL::CGAL alone: CGAL_LINKED_WITH_TBB changes the layout of CGAL's classes
+# (Kd_tree gains TBB members), so translation units built with and without it
+# that instantiate the same template break the one-definition rule (ASan saw
+# an AABB tree's kd-tree built with one layout and deleted with the other).
+add_library(powercrust_cgal INTERFACE)
+target_link_libraries(powercrust_cgal INTERFACE CGAL::CGAL)
 if(TARGET CGAL::TBB_support)
   set(POWERCRUST_WITH_TBB ON)
+  target_link_libraries(powercrust_cgal INTERFACE CGAL::TBB_support)
 else()
   set(POWERCRUST_WITH_TBB OFF)
 endif()
+# The libraries are static: their private link to it is exported as well.
+set_target_properties(powercrust_cgal PROPERTIES EXPORT_NAME cgal)
+install(TARGETS powercrust_cgal EXPORT PowerCrustTargets)
 find_package(OpenMesh REQUIRED CONFIG)
 find_package(PCL 1.10 REQUIRED COMPONENTS common io search kdtree features filters registration surface)
 find_package(CLI11 QUIET CONFIG)

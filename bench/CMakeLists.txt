@@ -1,13 +1,13 @@
 # powercrust_bench: the full reconstruction against the CGAL floor (two
 # triangulations and the poles), in one run; see README.md ("Benchmark").
 add_executable(powercrust_bench floor_vs_full.cpp shape_samples.cpp)
-target_link_libraries(powercrust_bench PRIVATE PowerCrust::core PowerCrust::mesh CGAL::CGAL)
+target_link_libraries(powercrust_bench PRIVATE PowerCrust::core PowerCrust::mesh powercrust_cgal)
 
 # powercrust_compare: the app against the original program, CGAL's
 # advancing-front reconstruction and the Delaunay triangulation alone, in
 # one run (see README.md, "Speed against other programs").
 add_executable(powercrust_compare compare_main.cpp child_process.cpp reference_runs.cpp
                                   shape_samples.cpp)
-target_link_libraries(powercrust_compare PRIVATE PowerCrust::mesh CGAL::CGAL)
+target_link_libraries(powercrust_compare PRIVATE PowerCrust::mesh powercrust_cgal)
 target_compile_definitions(powercrust_compare PRIVATE POWERCRUST_APP="$<TARGET_FILE:powercrust>")
 add_dependencies(powercrust_compare powercrust)

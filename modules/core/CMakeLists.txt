@@ -25,9 +25,6 @@ powercrust_module_library(core
   src/surface_check.cpp
   src/reconstruct.cpp
 )
-target_link_libraries(powercrust_core PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+target_link_libraries(powercrust_core PUBLIC Eigen3::Eigen PRIVATE powercrust_cgal)
 # jet_smooth_point_set fits its jets with Eigen.
 set_source_files_properties(src/noise_smoothing.cpp PROPERTIES COMPILE_DEFINITIONS CGAL_EIGEN3_ENABLED)
-if(TARGET CGAL::TBB_support)
-  target_link_libraries(powercrust_core PRIVATE CGAL::TBB_support)
-endif()

@@ -26,4 +26,4 @@ powercrust_module_library(mesh
   src/openmesh_instances.cpp
 )
 # CGAL only for the kd-tree in src/nearest_point.cpp: private.
-target_link_libraries(powercrust_mesh PUBLIC PowerCrust::core OpenMeshCore PRIVATE CGAL::CGAL)
+target_link_libraries(powercrust_mesh PUBLIC PowerCrust::core OpenMeshCore PRIVATE powercrust_cgal)

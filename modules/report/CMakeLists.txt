@@ -37,4 +37,4 @@ powercrust_module_library(report
   ${report_generated}
 )
 # CGAL only for the kd-tree in src/worst_points.cpp: private.
-target_link_libraries(powercrust_report PUBLIC PowerCrust::core PowerCrust::mesh PRIVATE CGAL::CGAL)
+target_link_libraries(powercrust_report PUBLIC PowerCrust::core PowerCrust::mesh PRIVATE powercrust_cgal)

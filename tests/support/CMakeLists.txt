@@ -2,4 +2,4 @@
 add_library(powercrust_test_support STATIC shapes.cpp sharp_shapes.cpp surface_distance.cpp
             self_intersections.cpp)
 target_include_directories(powercrust_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(powercrust_test_support PUBLIC PowerCrust::core PRIVATE CGAL::CGAL)
+target_link_libraries(powercrust_test_support PUBLIC PowerCrust::core PRIVATE powercrust_cgal)
