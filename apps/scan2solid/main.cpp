@@ -69,6 +69,10 @@ scan2solid::CrustSummary crust_summary(const powercrust::Result& result,
   c.samples = result.samples.size();
   c.components_removed = result.stats.components_removed;
   c.voids_filled = result.stats.voids_filled;
+  c.tunnels_filled = result.stats.tunnels_filled;
+  c.bridges_cut = result.stats.bridges_cut;
+  c.self_intersections_found = result.stats.crust_self_intersections_found;
+  c.self_intersections_left = result.stats.crust_self_intersections_left;
   c.vertices = result.crust.vertices.size();
   c.faces = result.crust.faces.size();
   c.topology = powercrust::check_surface(result.crust.faces, result.crust.vertices.size());

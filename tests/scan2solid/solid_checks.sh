@@ -1,6 +1,7 @@
 # Sourced by the scan2solid process tests.
 # expect_solid JSON GENUS: the summary's crust is one closed, oriented
-# 2-manifold of that genus; each miss calls fail (defined by the caller).
+# 2-manifold of that genus, one component, no crossing or touching triangle
+# pairs left by the repair; each miss calls fail (defined by the caller).
 expect_solid() {
   local crust
   crust=$(grep -o '"crust": {[^}]*}' "$1")
@@ -9,4 +10,5 @@ expect_solid() {
   grep -q '"oriented": true' <<<"$crust" || fail "crust not oriented"
   grep -q "\"genus\": $2," <<<"$crust" || fail "genus is not $2"
   grep -q '"components": 1[,}]' <<<"$crust" || fail "not one component"
+  grep -q '"self_intersections_left": 0[,}]' <<<"$crust" || fail "crossing or touching triangles left"
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <numeric>
 #include <set>
 #include <tuple>
 #include <vector>
@@ -290,46 +291,93 @@ std::vector<std::pair<Face, Face>> repair_pass(Mesh& mesh, const std::vector<Fac
   return bad_pairs(mesh, before, faces);
 }
 
-// A pass that may cut handles may also cut the surface in two: it is
-// undone then.
 std::size_t components(const Mesh& mesh) {
   std::vector<std::uint32_t> component(mesh.number_of_faces() + mesh.number_of_removed_faces());
   const auto map = CGAL::make_property_map(component);
   return PMP::connected_components(mesh, map);
 }
 
+// A pass that may cut handles may also cut pieces off the surface: closed
+// bubbles of a few dozen faces where CGAL filled both sides of a cut
+// (Happy Buddha: 11 of 24-38 faces beside 2 million). Those are removed;
+// a pass that cut off anything larger (below `keep` pieces of 100 times its
+// size) or left a piece open is to be undone: false.
+bool drop_bubbles(Mesh& mesh, std::size_t keep) {
+  std::vector<std::uint32_t> component(mesh.number_of_faces() + mesh.number_of_removed_faces());
+  const auto map = CGAL::make_property_map(component);
+  const std::size_t pieces = PMP::connected_components(mesh, map);
+  if (pieces <= keep) return true;
+  std::vector<std::size_t> faces(pieces, 0);
+  std::vector<std::uint8_t> open(pieces, 0);
+  for (Face f : mesh.faces()) {
+    ++faces[component[f]];
+    for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+      open[component[f]] |= mesh.is_border(mesh.opposite(h));
+  }
+  std::vector<std::uint32_t> order(pieces);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return faces[a] > faces[b]; });
+  const std::size_t smallest_kept = keep > 0 ? faces[order[keep - 1]] : 0;
+  std::vector<std::uint32_t> bubbles(order.begin() + std::ptrdiff_t(keep), order.end());
+  for (std::uint32_t b : bubbles)
+    if (open[b] || faces[b] * 100 > smallest_kept) return false;
+  PMP::remove_connected_components(mesh, bubbles, map);
+  return true;
+}
+
+// How hard the passes try, in turn: in a region, one growth step keeping
+// the genus; on the whole surface, after that, three steps that may cut a
+// handle through the crossing (Berger daratech: 91 pairs left otherwise),
+// then three that keep it. Three steps that keep the genus took 15-31 s a
+// pass where one that may cut cleared all in 0.6 s (two bunny scans placed
+// by the pose search): cutting comes first. When the whole surface takes
+// over from a region that helped, the one-step passes are done already.
+enum class Scope { kRegion, kWholeSurface, kWholeSurfaceAfterRegion };
+
+std::vector<PassEffort> efforts_for(Scope scope) {
+  switch (scope) {
+    case Scope::kRegion: return {{1, true}};
+    case Scope::kWholeSurface: return {{1, true}, {3, false}, {3, true}};
+    case Scope::kWholeSurfaceAfterRegion: return {{3, false}, {3, true}};
+  }
+  return {};
+}
+
 // The first pass runs on the doubles (in floats it often fails: features
 // a few float steps long have no room); then passes on the floats for what
 // rounding made, on wider regions. A pass that leaves as many pairs as it
-// met is undone, and the next one tries harder: one growth step; then, on
-// the whole surface only, three that may cut a handle through the crossing
-// (Berger daratech: 91 pairs left otherwise), then three that keep the
-// genus. Two undone passes of the last kind end the repair.
+// met is undone, and the next one tries harder (efforts_for). Two undone
+// passes of the last kind end the repair.
 EmbeddingCounts repair(Mesh& mesh, const std::vector<Face>& bad_faces, std::size_t pairs_found,
-                       const Written& as_written, bool whole_surface) {
-  // Three steps that keep the genus took 15-31 s a pass where one that may
-  // cut a handle cleared all in 0.6 s (two bunny scans placed by the pose
-  // search): cutting comes first.
-  const std::vector<PassEffort> efforts =
-      whole_surface ? std::vector<PassEffort>{{1, true}, {3, false}, {3, true}} : std::vector<PassEffort>{{1, true}};
+                       const Written& as_written, Scope scope) {
+  const std::vector<PassEffort> efforts = efforts_for(scope);
+  const std::size_t components_before = scope == Scope::kRegion ? 0 : components(mesh);
+  // A pass helped if it left fewer pairs and, if it may cut, cut off no
+  // more than bubbles (dropped); the pairs of dropped faces go with them.
+  const auto helped = [&](std::vector<std::pair<Face, Face>>& left, std::size_t met, const PassEffort& effort) {
+    if (left.size() >= met || !(effort.keep_genus || drop_bubbles(mesh, components_before))) return false;
+    left.erase(std::remove_if(left.begin(), left.end(),
+                              [&](const auto& p) { return mesh.is_removed(p.first) || mesh.is_removed(p.second); }),
+               left.end());
+    return true;
+  };
   EmbeddingCounts counts{pairs_found, pairs_found, 0};
   MeshSnapshot before = snapshot(mesh);
   for (P3& p : before.points) p = as_written(p);
   const Mesh original = mesh;
   std::vector<std::pair<Face, Face>> pairs = repair_pass(mesh, bad_faces, 2, efforts[0], before, as_written);
-  if (pairs.size() >= pairs_found) {  // undone: the crust as it was, as written
+  if (!helped(pairs, pairs_found, efforts[0])) {  // undone: the crust as it was, as written
     mesh = original;
     round_as_written(mesh, as_written);
     return counts;
   }
   const std::size_t last_effort = efforts.size() - 1;
-  const std::size_t components_before = whole_surface ? components(mesh) : 0;
   std::size_t effort = 0;
   for (int round = 0, stalls = 0; round < 10 && !pairs.empty(); ++round) {
     const Mesh kept = mesh;
     std::vector<std::pair<Face, Face>> left =
         repair_pass(mesh, faces_of(pairs), 2 + 2 * (round % 4), efforts[effort], snapshot(mesh), as_written);
-    if (left.size() < pairs.size() && (efforts[effort].keep_genus || components(mesh) <= components_before)) {
+    if (helped(left, pairs.size(), efforts[effort])) {
       pairs = std::move(left);
       continue;
     }
@@ -616,7 +664,7 @@ PairsLeft separate_near_sheets(Crust& crust, const Written& as_written, double c
 
 // CGAL's repair on a part of the crust, as a triangle mesh; false if the
 // mesh could not be built or the repair reached the part's border.
-bool repair_part(const CrustRegion& region, const std::vector<std::int64_t>& bad_polygons, bool whole,
+bool repair_part(const CrustRegion& region, const std::vector<std::int64_t>& bad_polygons, Scope scope,
                  std::size_t pairs_found, const Written& as_written, Crust& worked, EmbeddingCounts& counts) {
   const Crust& part = region.part;
   Mesh mesh;
@@ -626,7 +674,7 @@ bool repair_part(const CrustRegion& region, const std::vector<std::int64_t>& bad
   std::vector<Face> bad_faces;
   for (std::int64_t p : bad_polygons)
     for (std::uint32_t t = fans.first[p]; t < fans.first[p + 1]; ++t) bad_faces.push_back(fans.face[t]);
-  counts = repair(mesh, bad_faces, pairs_found, as_written, whole);
+  counts = repair(mesh, bad_faces, pairs_found, as_written, scope);
   polygon_of = mesh.property_map<Face, std::int64_t>("f:polygon").first;  // the mesh may be a copy
   worked = crust_from_mesh(part, mesh, polygon_of, fans, as_written, counts);
   std::vector<Point> written(part.vertices.size());
@@ -634,35 +682,55 @@ bool repair_part(const CrustRegion& region, const std::vector<std::int64_t>& bad
   return border_kept(region, worked, written);
 }
 
+// CGAL's repair on the polygons up to `rings` around the bad ones, put
+// back into the crust; false, and the crust as it was, if the repair
+// could not run or reached the region's border.
+bool repair_around(Crust& crust, const std::vector<std::int64_t>& bad_polygons, int rings, Scope scope,
+                   std::size_t pairs_found, const Written& as_written, EmbeddingCounts& counts) {
+  const CrustRegion region = cut_region(crust, bad_polygons, rings);
+  std::vector<std::int64_t> part_polygon(crust.faces.size(), -1), bad_in_part;
+  for (std::size_t f = 0, n = 0; f < crust.faces.size(); ++f)
+    if (region.in_region[f]) part_polygon[f] = std::int64_t(n++);
+  for (std::int64_t p : bad_polygons) bad_in_part.push_back(part_polygon[p]);
+  Crust worked;
+  EmbeddingCounts part_counts;
+  if (!repair_part(region, bad_in_part, scope, pairs_found, as_written, worked, part_counts)) return false;
+  crust = put_back(crust, region, worked);
+  counts = part_counts;
+  return true;
+}
+
 // The repair on the polygons up to 16 rings around the crossing ones
 // (passes grow at most 8 rings and 3 steps), so that its passes pay for a
-// small mesh; on all that is connected to them if it reached the border
-// or stalled with pairs left: cutting a handle needs the whole surface (in a part, a
-// handle through the border is none, and CGAL's cuts go wrong: Berger
-// daratech keeps 91 pairs).
-// The crust as written on return.
+// small mesh. On all that is connected to them if it reached the border,
+// or after it if pairs are left: cutting a handle needs the whole surface
+// (in a part, a handle through the border is none, and CGAL's cuts go
+// wrong: Berger daratech keeps 91 pairs). The crust as written on return.
 EmbeddingCounts repair_crossings(Crust& crust, const std::vector<std::int64_t>& bad_polygons,
-                                 std::size_t pairs_found, const Written& as_written) {
-  for (int rings : {16, std::numeric_limits<int>::max()}) {
-    const CrustRegion region = cut_region(crust, bad_polygons, rings);
-    std::vector<std::int64_t> part_polygon(crust.faces.size(), -1), bad_in_part;
-    for (std::size_t f = 0, n = 0; f < crust.faces.size(); ++f)
-      if (region.in_region[f]) part_polygon[f] = std::int64_t(n++);
-    for (std::int64_t p : bad_polygons) bad_in_part.push_back(part_polygon[p]);
-    Crust worked;
-    EmbeddingCounts counts;
-    const bool whole = rings == std::numeric_limits<int>::max();
-    if (!repair_part(region, bad_in_part, whole, pairs_found, as_written, worked, counts)) continue;
-    // Pairs left after passes that helped: the whole surface may clear them
-    // by cutting a handle. (Passes that all failed would fail there too: two
-    // partial bunny scans.)
-    if (!whole && counts.pairs_left > 0 && counts.pairs_left < pairs_found) continue;
-    crust = put_back(crust, region, worked);
+                                 std::size_t pairs_found, const Written& as_written, double clearance) {
+  constexpr int kAll = std::numeric_limits<int>::max();
+  const std::size_t polygons_before = crust.faces.size();
+  EmbeddingCounts counts{pairs_found, pairs_found, 0};
+  if (!repair_around(crust, bad_polygons, 16, Scope::kRegion, pairs_found, as_written, counts)) {
+    repair_around(crust, bad_polygons, kAll, Scope::kWholeSurface, pairs_found, as_written, counts);
+    counts.polygons_as_before = polygons_before - counts.faces_retriangulated;
+  } else if (counts.pairs_left > 0 && counts.pairs_left < pairs_found) {
+    // Pairs left after passes that helped (passes that all failed would
+    // fail there too: two partial bunny scans): the whole surface goes on
+    // from the region's work.
     for (Point& v : crust.vertices) v = as_written(v);
-    return counts;
+    const Contacts left = contacts_as_written(crust, as_written, clearance);
+    EmbeddingCounts rest;
+    counts.pairs_left = left.meeting.size();
+    if (!left.meeting.empty() && repair_around(crust, polygons_not_embedded(left), kAll,
+                                               Scope::kWholeSurfaceAfterRegion, left.meeting.size(), as_written, rest))
+      counts.pairs_left = rest.pairs_left, counts.faces_retriangulated += rest.faces_retriangulated;
+    counts.polygons_as_before = 0;
+  } else {
+    counts.polygons_as_before = polygons_before - counts.faces_retriangulated;
   }
   for (Point& v : crust.vertices) v = as_written(v);
-  return {pairs_found, pairs_found, 0};
+  return counts;
 }
 
 }  // namespace
@@ -682,13 +750,11 @@ EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progre
   // Crossings on more than 1 polygon in 50 are no local defect: CGAL's
   // regions would grow over the whole crust. It is reported as it is.
   const std::vector<std::int64_t> bad_polygons = polygons_not_embedded(contacts);
-  const std::size_t polygons_before = crust.faces.size();
   if (!bad_polygons.empty() && bad_polygons.size() * 50 <= crust.faces.size()) {
-    counts = repair_crossings(crust, bad_polygons, pairs_found, as_written);
+    counts = repair_crossings(crust, bad_polygons, pairs_found, as_written, clearance);
     // A repair that left no pair and followed no near pair leaves contacts,
     // if any, only among the polygons it made (written last).
-    const std::size_t first_changed =
-        near_found == 0 && counts.pairs_left == 0 ? polygons_before - counts.faces_retriangulated : 0;
+    const std::size_t first_changed = near_found == 0 && counts.pairs_left == 0 ? counts.polygons_as_before : 0;
     contacts = contacts_as_written(crust, as_written, clearance, first_changed);
   }
   const PairsLeft left = separate_near_sheets(crust, as_written, clearance, std::move(contacts));
