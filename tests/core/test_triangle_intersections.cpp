@@ -103,6 +103,33 @@ TEST(TriangleIntersections, NearSheetsAreFoundWithinTheClearanceOnly) {
   EXPECT_TRUE(near.empty());
 }
 
+// The widest gap is the distance where a corner is closest to a face; tip
+// to tip, where it is below the distance, moving along its axis widens it
+// by the move (what the repair relies on to part near sheets).
+TEST(TriangleIntersections, WidestGapBoundsTheDistanceAndGrowsAlongItsAxis) {
+  const std::array<Point, 3> flat{Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0)};
+  const std::array<Point, 3> above{Point(0.2, 0.2, 0.5), Point(1, 1, 2), Point(0.3, 0.2, 3)};
+  const internal::WidestGap face = internal::widest_gap(flat, above);
+  EXPECT_NEAR(face.gap, 0.5, 1e-12);
+  EXPECT_NEAR(face.axis.z(), -1, 1e-12);  // flat on the far side of the axis
+  // Two slivers in one plane, tips 0.02 apart diagonally.
+  const std::array<Point, 3> a{Point(0, 0, 0), Point(-1, 0.01, 0), Point(-1, -0.01, 0)};
+  const Point tip(0.01, 0.017, 0);
+  const std::array<Point, 3> b{tip, tip + Point(1, 0.01, 0), tip + Point(1, -0.01, 0)};
+  const internal::WidestGap tips = internal::widest_gap(a, b);
+  EXPECT_GE(tips.gap, 0);
+  EXPECT_LE(tips.gap, tip.norm() + 1e-15);
+  std::array<Point, 3> moved = b;
+  for (Point& p : moved) p -= 0.05 * tips.axis;
+  EXPECT_GE(internal::widest_gap(a, moved).gap, tips.gap + 0.05 - 1e-12);
+  TriangleMesh mesh;
+  mesh.vertices = {a[0], a[1], a[2], b[0], b[1], b[2]};
+  mesh.triangles = {{0, 1, 2}, {3, 4, 5}};
+  std::vector<internal::TriangleIndexPair> near;
+  EXPECT_TRUE(find_triangle_intersections(mesh.vertices, mesh.triangles, nullptr, tips.gap * 1.01, &near).empty());
+  EXPECT_EQ(near.size(), 1u);
+}
+
 TEST(TriangleIntersections, FlatTriangleIsItsOwnPair) {
   TriangleMesh mesh;
   mesh.vertices = {{0, 0, 0}, {1, 1, 1}, {2, 2, 2 + 1e-30}, {0, 1, 0}};

@@ -497,46 +497,10 @@ Crust crust_from_mesh(const Crust& before, const Mesh& mesh, PolygonMap& polygon
   return out;
 }
 
-// The closest points of segments pq and rs (least squares on the two
-// parameters, clamped to the segments).
-std::pair<Point, Point> closest_on_segments(const Point& p, const Point& q, const Point& r, const Point& s) {
-  const Point d1 = q - p, d2 = s - r, w = p - r;
-  const double a = d1.squaredNorm(), e = d2.squaredNorm(), b = d1.dot(d2), c = d1.dot(w), f = d2.dot(w);
-  const double denominator = a * e - b * b;
-  double t1 = denominator > 0 ? std::clamp((b * f - c * e) / denominator, 0.0, 1.0) : 0.0;
-  double t2 = e > 0 ? (b * t1 + f) / e : 0.0;
-  if (t2 < 0 || t2 > 1) {
-    t2 = std::clamp(t2, 0.0, 1.0);
-    t1 = a > 0 ? std::clamp((b * t2 - c) / a, 0.0, 1.0) : 0.0;
-  }
-  return {p + t1 * d1, r + t2 * d2};
-}
-
-// The closest points of two triangles that do not meet: of a corner and
-// the other triangle, or of two edges.
-std::pair<Point, Point> closest_points(const std::array<Point, 3>& t, const std::array<Point, 3>& u) {
-  const auto as_p3 = [](const Point& x) { return P3(x.x(), x.y(), x.z()); };
-  const K::Triangle_3 tt(as_p3(t[0]), as_p3(t[1]), as_p3(t[2])), tu(as_p3(u[0]), as_p3(u[1]), as_p3(u[2]));
-  const auto project = K().construct_projected_point_3_object();
-  std::pair<Point, Point> best;
-  double best_distance = INFINITY;
-  const auto consider = [&](const Point& x, const Point& y) {
-    if ((x - y).squaredNorm() < best_distance) best_distance = (x - y).squaredNorm(), best = {x, y};
-  };
-  for (int i = 0; i < 3; ++i) {
-    const P3 on_u = project(tu, as_p3(t[i])), on_t = project(tt, as_p3(u[i]));
-    consider(t[i], Point(on_u.x(), on_u.y(), on_u.z()));
-    consider(Point(on_t.x(), on_t.y(), on_t.z()), u[i]);
-    for (int j = 0; j < 3; ++j) {
-      const auto [x, y] = closest_on_segments(t[i], t[(i + 1) % 3], u[j], u[(j + 1) % 3]);
-      consider(x, y);
-    }
-  }
-  return best;
-}
-
-// The move of each pair: its two triangles apart along the line of their
-// closest points, each by half the distance.
+// The move of each pair: its two triangles apart along the axis of their
+// widest gap (widest_gap), each by half the distance, plus half the
+// overlap where they cross by less than that. Along that axis the gap grows by the whole
+// distance, and with it the distance of the two triangles.
 std::vector<Point> pair_moves(const WrittenTriangles& w, const std::vector<TriangleIndexPair>& near,
                               double distance) {
   std::vector<Point> away(near.size());
@@ -544,14 +508,9 @@ std::vector<Point> pair_moves(const WrittenTriangles& w, const std::vector<Trian
     const auto [a, b] = near[i];
     std::array<Point, 3> ta, tb;
     for (int k = 0; k < 3; ++k) ta[k] = w.points[w.triangles[a][k]], tb[k] = w.points[w.triangles[b][k]];
-    const auto [pa, pb] = closest_points(ta, tb);
-    away[i] = pa - pb;
-    if (!(away[i].norm() > 0)) {  // crossing: along a's normal, away from b's middle
-      const Point normal = (ta[1] - ta[0]).cross(ta[2] - ta[0]);
-      const Point between = (ta[0] + ta[1] + ta[2] - tb[0] - tb[1] - tb[2]) / 3;
-      away[i] = normal.dot(between) < 0 ? -normal : normal;
-    }
-    away[i] *= distance / 2 / away[i].norm();
+    const WidestGap widest = widest_gap(ta, tb);
+    const double overlap = widest.gap < 0 && -widest.gap < distance ? -widest.gap : 0;  // else no sub-step crossing
+    away[i] = widest.gap > -INFINITY ? Point(widest.axis * (distance + overlap) / 2) : Point::Zero();
   }
   return away;
 }

@@ -263,11 +263,13 @@ class ExactTest {
     if (clearance <= 0 || share) return intersect(a, b) ? Contact::kMeet : Contact::kNone;
     if (clear_of_plane(ta, tb, clearance) || clear_of_plane(tb, ta, clearance)) return Contact::kNone;
     if (intersect(a, b)) return Contact::kMeet;
-    return CGAL::squared_distance(triangle(ta), triangle(tb)) < clearance * clearance ? Contact::kNear
-                                                                                     : Contact::kNone;
+    return widest_gap(corners(ta), corners(tb)).gap < clearance ? Contact::kNear : Contact::kNone;
   }
 
  private:
+  std::array<Point, 3> corners(const std::array<Index, 3>& c) const {
+    return {vertices_[c[0]], vertices_[c[1]], vertices_[c[2]]};
+  }
   K::Triangle_3 triangle(const std::array<Index, 3>& c) const {
     return {point(c[0]), point(c[1]), point(c[2])};
   }
@@ -464,6 +466,29 @@ std::vector<std::uint32_t> coarse_triangles(const std::vector<std::uint32_t>& li
 }
 
 }  // namespace
+
+WidestGap widest_gap(const std::array<Point, 3>& a, const std::array<Point, 3>& b) {
+  const std::array<Point, 3> ea{a[1] - a[0], a[2] - a[1], a[0] - a[2]}, eb{b[1] - b[0], b[2] - b[1], b[0] - b[2]};
+  const Point na = ea[0].cross(ea[1]), nb = eb[0].cross(eb[1]);
+  WidestGap widest;
+  const auto consider = [&](const Point& direction) {
+    const double length = direction.norm();
+    if (!(length > 1e-300)) return;  // parallel edges, or no area: no axis
+    const Point u = direction / length;
+    const double a0 = u.dot(a[0]), a1 = u.dot(a[1]), a2 = u.dot(a[2]);
+    const double b0 = u.dot(b[0]), b1 = u.dot(b[1]), b2 = u.dot(b[2]);
+    const double a_low = std::min({a0, a1, a2}), a_high = std::max({a0, a1, a2});
+    const double b_low = std::min({b0, b1, b2}), b_high = std::max({b0, b1, b2});
+    if (a_low - b_high > widest.gap) widest = {u, a_low - b_high};
+    if (b_low - a_high > widest.gap) widest = {-u, b_low - a_high};
+  };
+  consider(na), consider(nb);
+  for (const Point& e : ea)
+    for (const Point& f : eb) consider(e.cross(f));
+  for (const Point& e : ea) consider(na.cross(e));
+  for (const Point& f : eb) consider(nb.cross(f));
+  return widest;
+}
 
 std::vector<TriangleIndexPair> find_triangle_intersections(
     const std::vector<Point>& vertices, const std::vector<std::array<Index, 3>>& triangles,

@@ -142,13 +142,17 @@ struct Options {
   // faster). Where any do, CGAL's local repair (remove_self_intersections)
   // replaces the faces around them, first on the double coordinates, then
   // on the floats, each pass checked again against the rest and undone if
-  // it did not help; passes that may cut a handle through a crossing come
-  // last. The polygons it touched become triangles. Triangles that share no
-  // corner and come within 2e-9 of the diagonal (touching, to a tolerance)
-  // are then pushed apart by a few float steps, where that makes no new
-  // contact. A crust with crossings on more than 1 polygon in 50 is left as
-  // it is (and counted). Where float would crush the shape (a float step
-  // above 1e-6 of the diagonal) the doubles are kept and checked.
+  // it did not help. It works on the polygons near the crossings; if pairs
+  // are left, on the whole surface, with passes that may cut a handle
+  // through a crossing (closed bubbles such a cut leaves, under 1% of the
+  // faces of the smallest piece kept, are removed). The polygons it touched
+  // become triangles. Triangles that share no corner and are not 2e-9 of
+  // the diagonal apart along any axis of the separating axis test
+  // (touching, to a tolerance; that gap is a lower bound of their distance)
+  // are then pushed apart along their widest axis by that much, where that
+  // makes no new contact. A crust with crossings on more than 1 polygon in
+  // 50 is left as it is (and counted). Where float would crush the shape (a
+  // float step above 1e-6 of the diagonal) the doubles are kept and checked.
   // false = the crust as extracted.
   bool repair_self_intersections = true;
 

@@ -103,8 +103,8 @@ struct Statistics {
   // sheet of the crust had a vertex at the same point.
   std::size_t crust_vertices_separated = 0;
   // Triangle pairs of the crust as written (float coordinates, each polygon
-  // fanned) that crossed, touched, had no area or came within 2e-9 of the
-  // diagonal without sharing a corner, before the repair, and after it (0
+  // fanned) that crossed, touched, had no area or, sharing no corner, were
+  // not 2e-9 of the diagonal apart along any separating axis, before the repair, and after it (0
   // unless it failed); the polygons it replaced by triangles.
   std::size_t crust_self_intersections_found = 0;
   std::size_t crust_self_intersections_left = 0;

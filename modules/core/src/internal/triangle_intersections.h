@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -22,12 +23,26 @@ using TriangleIndexPair = std::pair<std::uint32_t, std::uint32_t>;
 // at least one flagged triangle: after a local change, the changed
 // triangles against all.
 //
-// With `near`, also the pairs that share no corner, do not meet, and come
-// closer than `clearance`: two sheets of the surface that float rounding
-// or a tolerance-based check would take for touching.
+// With `near`, also the pairs that share no corner, do not meet, and are
+// not separated by more than `clearance` along any of the 17 axes of the
+// separating axis test (widest_gap below; a lower bound of their distance):
+// two sheets of the surface that float rounding or a tolerance-based check
+// would take for touching.
 std::vector<TriangleIndexPair> find_triangle_intersections(
     const std::vector<Point>& vertices, const std::vector<std::array<Index, 3>>& triangles,
     const std::vector<std::uint8_t>* focus = nullptr, double clearance = 0,
     std::vector<TriangleIndexPair>* near = nullptr);
+
+// The widest gap between two triangles along the axes that separate
+// disjoint triangles: both normals, the 9 cross products of their edges,
+// and each triangle's 3 in-plane edge normals. `axis` is a unit vector with
+// a on its far side; `gap` is negative where the triangles overlap along
+// every axis (they meet). A lower bound of their distance, equal to it when
+// the closest points are a corner and a face or two edges.
+struct WidestGap {
+  Point axis = Point::Zero();
+  double gap = -INFINITY;
+};
+WidestGap widest_gap(const std::array<Point, 3>& a, const std::array<Point, 3>& b);
 
 }  // namespace powercrust::internal
