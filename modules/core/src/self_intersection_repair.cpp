@@ -299,8 +299,10 @@ std::size_t components(const Mesh& mesh) {
 
 // A pass that may cut handles may also cut pieces off the surface: closed
 // bubbles of a few dozen faces where CGAL filled both sides of a cut
-// (Happy Buddha: 11 of 24-38 faces beside 2 million). Those are removed;
-// a pass that cut off anything larger (below `keep` pieces of 100 times its
+// (Happy Buddha: 11 of 24-38 faces beside 2 million, each with faces of the
+// surface as it was). Those are removed, as stray pieces are: 1% of the
+// faces is about 0.1% of the volume, Options::min_component's default. A
+// pass that cut off anything larger (below `keep` pieces of 100 times its
 // size) or left a piece open is to be undone: false.
 bool drop_bubbles(Mesh& mesh, std::size_t keep) {
   std::vector<std::uint32_t> component(mesh.number_of_faces() + mesh.number_of_removed_faces());
