@@ -501,8 +501,8 @@ Crust crust_from_mesh(const Crust& before, const Mesh& mesh, PolygonMap& polygon
 
 // The move of each pair: its two triangles apart along the axis of their
 // widest gap (widest_gap), each by half the distance, plus half the
-// overlap where they cross by less than that. Along that axis the gap grows by the whole
-// distance, and with it the distance of the two triangles.
+// overlap where they cross by less than that. Along that axis the gap
+// grows by the whole distance, and with it the distance of the triangles.
 std::vector<Point> pair_moves(const WrittenTriangles& w, const std::vector<TriangleIndexPair>& near,
                               double distance) {
   std::vector<Point> away(near.size());
@@ -511,7 +511,7 @@ std::vector<Point> pair_moves(const WrittenTriangles& w, const std::vector<Trian
     std::array<Point, 3> ta, tb;
     for (int k = 0; k < 3; ++k) ta[k] = w.points[w.triangles[a][k]], tb[k] = w.points[w.triangles[b][k]];
     const WidestGap widest = widest_gap(ta, tb);
-    const double overlap = widest.gap < 0 && -widest.gap < distance ? -widest.gap : 0;  // else no sub-step crossing
+    const double overlap = widest.gap < 0 && -widest.gap < distance ? -widest.gap : 0;
     away[i] = widest.gap > -INFINITY ? Point(widest.axis * (distance + overlap) / 2) : Point::Zero();
   }
   return away;
@@ -679,7 +679,6 @@ EmbeddingCounts repair_crossings(Crust& crust, const std::vector<std::int64_t>& 
     // Pairs left after passes that helped (passes that all failed would
     // fail there too: two partial bunny scans): the whole surface goes on
     // from the region's work.
-    for (Point& v : crust.vertices) v = as_written(v);
     const Contacts left = contacts_as_written(crust, as_written, clearance);
     EmbeddingCounts rest;
     counts.pairs_left = left.meeting.size();
