@@ -11,6 +11,7 @@ powercrust_module_library(core
   src/labeling.cpp
   src/small_handle_removal.cpp
   src/thin_handle_removal.cpp
+  src/cluster_join.cpp
   src/stray_pieces.cpp
   src/sharp_corners.cpp
   src/crust_extraction.cpp

@@ -9,7 +9,9 @@
 
 #include "powercrust/reconstruct.h"
 #include "powercrust/surface_check.h"
+#include "self_intersections.h"
 #include "shapes.h"
+#include "sharp_shapes.h"
 
 namespace powercrust::test {
 namespace {
@@ -47,6 +49,24 @@ TEST(SmallHandles, TheTorusLosesItsHandleAboveItsThickness) {
   EXPECT_TRUE(topology(r).closed_oriented_manifold());
   EXPECT_EQ(topology(r).genus(), 0);
   EXPECT_EQ(topology(r).components, 1u);
+}
+
+// Two plates whose balls are all about the size limit (0.02 across, 2
+// spacings at 25k samples): growing them largest ball first, small cells
+// close rings around smaller ones in turn, and kept out one by one they
+// tore holes in the plates and filled the gap between them (genus 4 and
+// one piece, three seeds). Let back in as clusters, the plates stay two
+// pieces of genus 0; and their flat faces, fanned and rounded, fold over
+// no neighbour (they did at 4 slivers).
+TEST(SmallHandles, PlatesOfBallsAtTheSizeLimitStayTwoPiecesOfGenusZero) {
+  for (unsigned seed : {1u, 2u}) {
+    const Result r = reconstruct(sampled_plates(0.35, 25000, seed).samples, Options{});
+    const SurfaceTopology t = topology(r);
+    EXPECT_TRUE(t.closed_oriented_manifold()) << "seed " << seed;
+    EXPECT_EQ(t.components, 2u) << "seed " << seed;
+    EXPECT_EQ(t.genus(), 0) << "seed " << seed;
+    EXPECT_EQ(self_intersections(r.crust).pairs, 0u) << "seed " << seed;
+  }
 }
 
 // A ball with a ring through it: the ring's outer arc is a handle about a

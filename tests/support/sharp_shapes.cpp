@@ -76,4 +76,29 @@ SharpShape sampled_cylinder_on_cube(std::size_t n, unsigned seed) {
   return s;
 }
 
+SharpShape sampled_plates(double half, std::size_t n, unsigned seed) {
+  constexpr double kThickness = 0.04, kGap = 0.04;
+  struct Box {
+    Point lo, hi;
+  };
+  const Box boxes[] = {{{-half, -half, kGap / 2}, {half, half, kGap / 2 + kThickness}},
+                       {{-half, -half, -kGap / 2 - kThickness}, {half, half, -kGap / 2}}};
+  const double side[3] = {2 * half * kThickness, 2 * half * kThickness, 4 * half * half};  // per axis
+  SharpShape s;
+  s.area = 4 * (side[0] + side[1] + side[2]);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  while (s.samples.size() < n) {
+    // A box, an axis by its faces' area, a side; then a point on that face.
+    const Box& box = boxes[u(rng) < 0.5 ? 0 : 1];
+    const double pick = u(rng) * (side[0] + side[1] + side[2]);
+    const int axis = pick < side[0] ? 0 : pick < side[0] + side[1] ? 1 : 2;
+    Point p;
+    for (int k = 0; k < 3; ++k) p[k] = box.lo[k] + u(rng) * (box.hi[k] - box.lo[k]);
+    p[axis] = u(rng) < 0.5 ? box.lo[axis] : box.hi[axis];
+    s.samples.push_back(p);
+  }
+  return s;
+}
+
 }  // namespace powercrust::test

@@ -24,4 +24,8 @@ SharpShape sampled_cube(std::size_t n, unsigned seed);
 // z = 2: a concave circular edge at its foot, a convex one at its top.
 SharpShape sampled_cylinder_on_cube(std::size_t n, unsigned seed);
 
+// Two plates [-half, half]^2, 0.04 thick and 0.04 apart (shapes.py's
+// plates, cut to size): two solids whose balls are about 0.02 across.
+SharpShape sampled_plates(double half, std::size_t n, unsigned seed);
+
 }  // namespace powercrust::test

@@ -16,6 +16,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
@@ -238,14 +239,15 @@ Contacts contacts_as_written(const Crust& crust, const Written& as_written, doub
 }
 
 // The polygons with a triangle in a meeting pair.
-std::vector<std::int64_t> polygons_not_embedded(const Contacts& c) {
+std::vector<std::int64_t> polygons_of(const WrittenTriangles& w, const std::vector<TriangleIndexPair>& pairs) {
   std::vector<std::int64_t> polygons;
-  for (const auto& [a, b] : c.meeting)
-    polygons.push_back(c.written.polygon_of[a]), polygons.push_back(c.written.polygon_of[b]);
+  for (const auto& [a, b] : pairs) polygons.push_back(w.polygon_of[a]), polygons.push_back(w.polygon_of[b]);
   std::sort(polygons.begin(), polygons.end());
   polygons.erase(std::unique(polygons.begin(), polygons.end()), polygons.end());
   return polygons;
 }
+
+std::vector<std::int64_t> polygons_not_embedded(const Contacts& c) { return polygons_of(c.written, c.meeting); }
 
 // The faces given and those up to rings faces away (by edges).
 std::set<Face> region_around(const Mesh& mesh, std::vector<Face> front, int rings) {
@@ -277,15 +279,60 @@ void round_as_written(Mesh& mesh, const Written& as_written) {
 struct PassEffort {
   int growth_steps;
   bool keep_genus;
+  bool may_part = false;        // may leave the surface in more closed pieces
+  bool reshape_slivers = false;  // first flips and collapses slivers around the pairs
+  bool collapse_tiny = false;    // first collapses edges of a few float steps around them
 };
+
+// Slivers: an angle over 175 degrees (a cap), or an edge over 100 times
+// shorter than the longest (a needle). Coplanar samples leave polygons with
+// nearly collinear corners; rounded to float, their fans fold over their
+// neighbours at a shared corner, where CGAL's repair of crossings finds
+// nothing to remove (two plates 0.04 apart, 25k samples: 4 such pairs).
+constexpr double kCapCosine = -0.9962;
+constexpr double kNeedleRatio = 100;
+
+void reshape_slivers(Mesh& mesh, std::vector<Face>& faces) {
+  PMP::experimental::remove_almost_degenerate_faces(region_around(mesh, faces, 1), mesh, kCapCosine,
+                                                    kNeedleRatio, 0.0);
+  faces.erase(std::remove_if(faces.begin(), faces.end(), [&](Face f) { return mesh.is_removed(f); }),
+              faces.end());
+}
+
+// Edges shorter than `limit` on the faces and a ring around them, shortest
+// first, each to its midpoint where that keeps the surface a manifold
+// (CGAL's link condition). Sheets tangled within a few float steps (Berger
+// dc: seven corners within 1.5e-7 of the diagonal, two edges 2e-8 apart)
+// can neither be welded as one nor pushed apart; edge by edge they merge.
+void collapse_tiny_edges(Mesh& mesh, std::vector<Face>& faces, double limit) {
+  for (int collapses = 0; collapses < 64; ++collapses) {
+    std::pair<double, Mesh::Edge_index> shortest{limit, Mesh::Edge_index()};
+    for (Face f : region_around(mesh, faces, 1))
+      for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+        const double length =
+            std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(h)), mesh.point(mesh.target(h))));
+        if (length < shortest.first && CGAL::Euler::does_satisfy_link_condition(mesh.edge(h), mesh))
+          shortest = {length, mesh.edge(h)};
+      }
+    if (shortest.second == Mesh::Edge_index()) return;
+    const Halfedge h = mesh.halfedge(shortest.second);
+    const P3 middle = CGAL::midpoint(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)));
+    mesh.point(CGAL::Euler::collapse_edge(shortest.second, mesh)) = middle;
+    faces.erase(std::remove_if(faces.begin(), faces.end(), [&](Face f) { return mesh.is_removed(f); }),
+                faces.end());
+  }
+}
 
 // One pass of CGAL's repair around the faces, then back to float; the
 // pairs left, found among the triangles the pass changed.
 std::vector<std::pair<Face, Face>> repair_pass(Mesh& mesh, const std::vector<Face>& faces, int rings,
                                                PassEffort effort, const MeshSnapshot& before,
                                                const Written& as_written) {
+  std::vector<Face> around = faces;
+  if (effort.reshape_slivers) reshape_slivers(mesh, around);
+  if (effort.collapse_tiny) collapse_tiny_edges(mesh, around, 16 * as_written.step());
   PMP::experimental::remove_self_intersections(
-      region_around(mesh, faces, rings), mesh,
+      region_around(mesh, around, rings), mesh,
       CGAL::parameters::preserve_genus(effort.keep_genus).number_of_iterations(effort.growth_steps));
   round_as_written(mesh, as_written);
   return bad_pairs(mesh, before, faces);
@@ -303,8 +350,9 @@ std::size_t components(const Mesh& mesh) {
 // surface as it was). Those are removed, as stray pieces are: 1% of the
 // faces is about 0.1% of the volume, Options::min_component's default. A
 // pass that cut off anything larger (below `keep` pieces of 100 times its
-// size) or left a piece open is to be undone: false.
-bool drop_bubbles(Mesh& mesh, std::size_t keep) {
+// size) or left a piece open is to be undone: false. A pass that may part
+// keeps every closed piece of over 1% of the largest one's faces.
+bool drop_bubbles(Mesh& mesh, std::size_t keep, bool may_part) {
   std::vector<std::uint32_t> component(mesh.number_of_faces() + mesh.number_of_removed_faces());
   const auto map = CGAL::make_property_map(component);
   const std::size_t pieces = PMP::connected_components(mesh, map);
@@ -319,10 +367,14 @@ bool drop_bubbles(Mesh& mesh, std::size_t keep) {
   std::vector<std::uint32_t> order(pieces);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return faces[a] > faces[b]; });
-  const std::size_t smallest_kept = keep > 0 ? faces[order[keep - 1]] : 0;
-  std::vector<std::uint32_t> bubbles(order.begin() + std::ptrdiff_t(keep), order.end());
-  for (std::uint32_t b : bubbles)
-    if (open[b] || faces[b] * 100 > smallest_kept) return false;
+  const std::size_t smallest_kept = may_part ? faces[order[0]] : keep > 0 ? faces[order[keep - 1]] : 0;
+  std::vector<std::uint32_t> bubbles;
+  for (std::size_t k = may_part ? 0 : keep; k < pieces; ++k) {
+    const std::uint32_t b = order[k];
+    if (open[b]) return false;
+    if (faces[b] * 100 <= smallest_kept) bubbles.push_back(b);
+    else if (!may_part) return false;
+  }
   PMP::remove_connected_components(mesh, bubbles, map);
   return true;
 }
@@ -332,15 +384,23 @@ bool drop_bubbles(Mesh& mesh, std::size_t keep) {
 // handle through the crossing (Berger daratech: 91 pairs left otherwise),
 // then three that keep it. Three steps that keep the genus took 15-31 s a
 // pass where one that may cut cleared all in 0.6 s (two bunny scans placed
-// by the pose search): cutting comes first. When the whole surface takes
-// over from a region that helped, the one-step passes are done already.
-enum class Scope { kRegion, kWholeSurface, kWholeSurfaceAfterRegion };
+// by the pose search): cutting comes first. Then, in a region too, one
+// step after reshaping the slivers around the pairs. Last, three that may
+// leave the surface in more closed pieces: where the labeling joined two
+// solids by thin bridges (two plates 0.04 apart at 20k samples, 10:1
+// density), the cut parts them again, and a valid solid of two pieces is
+// better than one that crosses itself. When the whole surface takes over
+// from a region that helped, the one-step passes are done already.
+enum class Scope { kRegion, kWholeSurface, kWholeSurfaceAfterRegion, kTangles };
 
 std::vector<PassEffort> efforts_for(Scope scope) {
   switch (scope) {
-    case Scope::kRegion: return {{1, true}};
-    case Scope::kWholeSurface: return {{1, true}, {3, false}, {3, true}};
-    case Scope::kWholeSurfaceAfterRegion: return {{3, false}, {3, true}};
+    case Scope::kRegion: return {{1, true}, {1, true, false, true}};
+    case Scope::kWholeSurface:
+      return {{1, true}, {3, false}, {3, true}, {1, true, false, true}, {3, false, true}};
+    case Scope::kWholeSurfaceAfterRegion:
+      return {{3, false}, {3, true}, {1, true, false, true}, {3, false, true}};
+    case Scope::kTangles: return {{1, true, false, false, true}};
   }
   return {};
 }
@@ -348,16 +408,18 @@ std::vector<PassEffort> efforts_for(Scope scope) {
 // The first pass runs on the doubles (in floats it often fails: features
 // a few float steps long have no room); then passes on the floats for what
 // rounding made, on wider regions. A pass that leaves as many pairs as it
-// met is undone, and the next one tries harder (efforts_for). Two undone
-// passes of the last kind end the repair.
+// met is undone, and the next one tries harder (efforts_for), the first
+// pass too. Two undone passes of the last kind end the repair.
 EmbeddingCounts repair(Mesh& mesh, const std::vector<Face>& bad_faces, std::size_t pairs_found,
                        const Written& as_written, Scope scope) {
   const std::vector<PassEffort> efforts = efforts_for(scope);
-  const std::size_t components_before = scope == Scope::kRegion ? 0 : components(mesh);
+  const bool region = scope == Scope::kRegion || scope == Scope::kTangles;
+  const std::size_t components_before = region ? 0 : components(mesh);
   // A pass helped if it left fewer pairs and, if it may cut, cut off no
   // more than bubbles (dropped); the pairs of dropped faces go with them.
   const auto helped = [&](std::vector<std::pair<Face, Face>>& left, std::size_t met, const PassEffort& effort) {
-    if (left.size() >= met || !(effort.keep_genus || drop_bubbles(mesh, components_before))) return false;
+    if (left.size() >= met || !(effort.keep_genus || drop_bubbles(mesh, components_before, effort.may_part)))
+      return false;
     left.erase(std::remove_if(left.begin(), left.end(),
                               [&](const auto& p) { return mesh.is_removed(p.first) || mesh.is_removed(p.second); }),
                left.end());
@@ -367,14 +429,18 @@ EmbeddingCounts repair(Mesh& mesh, const std::vector<Face>& bad_faces, std::size
   MeshSnapshot before = snapshot(mesh);
   for (P3& p : before.points) p = as_written(p);
   const Mesh original = mesh;
-  std::vector<std::pair<Face, Face>> pairs = repair_pass(mesh, bad_faces, 2, efforts[0], before, as_written);
-  if (!helped(pairs, pairs_found, efforts[0])) {  // undone: the crust as it was, as written
-    mesh = original;
-    round_as_written(mesh, as_written);
-    return counts;
-  }
   const std::size_t last_effort = efforts.size() - 1;
   std::size_t effort = 0;
+  std::vector<std::pair<Face, Face>> pairs;
+  for (;; ++effort) {
+    pairs = repair_pass(mesh, bad_faces, 2, efforts[effort], before, as_written);
+    if (helped(pairs, pairs_found, efforts[effort])) break;
+    mesh = original;
+    if (effort == last_effort) {  // undone: the crust as it was, as written
+      round_as_written(mesh, as_written);
+      return counts;
+    }
+  }
   for (int round = 0, stalls = 0; round < 10 && !pairs.empty(); ++round) {
     const Mesh kept = mesh;
     std::vector<std::pair<Face, Face>> left =
@@ -499,12 +565,31 @@ Crust crust_from_mesh(const Crust& before, const Mesh& mesh, PolygonMap& polygon
   return out;
 }
 
-// The move of each pair: its two triangles apart along the axis of their
-// widest gap (widest_gap), each by half the distance, plus half the
-// overlap where they cross by less than that. Along that axis the gap
-// grows by the whole distance, and with it the distance of the triangles.
+// The axis along which a pair is moved apart, as tried in turn: that of
+// their widest gap (widest_gap), then each triangle's normal. Near
+// collinear edges of two sheets (coplanar samples put whole fans of the
+// crust in one plane) give the widest gap along an edge's in-plane normal,
+// where the move runs into the sheet's own neighbours: off the plane it
+// does not.
+enum class MoveAxis { kWidestGap, kNormalOfFirst, kNormalOfSecond };
+constexpr MoveAxis kMoveAxes[] = {MoveAxis::kWidestGap, MoveAxis::kNormalOfFirst,
+                                  MoveAxis::kNormalOfSecond};
+
+// A unit normal of t, pointing from `other`'s side to t's (zero if flat).
+Point normal_away(const std::array<Point, 3>& t, const std::array<Point, 3>& other) {
+  Point n = (t[1] - t[0]).cross(t[2] - t[0]);
+  if (!(n.norm() > 0)) return Point::Zero();
+  n.normalize();
+  const Point gap = (t[0] + t[1] + t[2] - other[0] - other[1] - other[2]) / 3;
+  return gap.dot(n) < 0 ? Point(-n) : n;
+}
+
+// The move of each pair: its two triangles apart along the axis, each by
+// half the distance, plus half the overlap where they cross by less than
+// that. Along the widest gap's axis the gap grows by the whole distance,
+// and with it the distance of the triangles.
 std::vector<Point> pair_moves(const WrittenTriangles& w, const std::vector<TriangleIndexPair>& near,
-                              double distance) {
+                              double distance, MoveAxis along) {
   std::vector<Point> away(near.size());
   for (std::size_t i = 0; i < near.size(); ++i) {
     const auto [a, b] = near[i];
@@ -512,7 +597,10 @@ std::vector<Point> pair_moves(const WrittenTriangles& w, const std::vector<Trian
     for (int k = 0; k < 3; ++k) ta[k] = w.points[w.triangles[a][k]], tb[k] = w.points[w.triangles[b][k]];
     const WidestGap widest = widest_gap(ta, tb);
     const double overlap = widest.gap < 0 && -widest.gap < distance ? -widest.gap : 0;
-    away[i] = widest.gap > -INFINITY ? Point(widest.axis * (distance + overlap) / 2) : Point::Zero();
+    const Point axis = along == MoveAxis::kWidestGap       ? Point(widest.axis)
+                       : along == MoveAxis::kNormalOfFirst ? normal_away(ta, tb)
+                                                           : Point(-normal_away(tb, ta));
+    away[i] = widest.gap > -INFINITY ? Point(axis * (distance + overlap) / 2) : Point::Zero();
   }
   return away;
 }
@@ -600,22 +688,25 @@ PairsLeft separate_near_sheets(Crust& crust, const Written& as_written, double c
     for (const TriangleIndexPair& p : meeting)
       if (p.first != p.second && !share_a_corner(w, p)) movable.push_back(p);
     if (movable.empty()) break;
-    const std::vector<Point> away = pair_moves(w, movable, distance);
-    std::vector<std::uint8_t> chosen(movable.size(), 1);
     std::vector<TriangleIndexPair> left, meet;
     bool helped = false;
-    for (int attempt = 0; attempt < 3 && !helped; ++attempt) {
-      WrittenTriangles trial = w;
-      trial.points = moved_corners(crust.vertices, w, movable, away, chosen, as_written);
-      std::tie(meet, left) = contacts_after_move(w, trial, meeting, near, clearance);
-      const bool new_contact = std::any_of(meet.begin(), meet.end(), [&](const TriangleIndexPair& p) {
-        return !std::binary_search(meeting.begin(), meeting.end(), p);
-      });
-      if (!new_contact && meet.size() + left.size() < meeting.size() + near.size()) {
-        crust.vertices = trial.points, w = std::move(trial), helped = true;
-        break;
+    for (const MoveAxis along : kMoveAxes) {
+      if (helped) break;
+      const std::vector<Point> away = pair_moves(w, movable, distance, along);
+      std::vector<std::uint8_t> chosen(movable.size(), 1);
+      for (int attempt = 0; attempt < 3 && !helped; ++attempt) {
+        WrittenTriangles trial = w;
+        trial.points = moved_corners(crust.vertices, w, movable, away, chosen, as_written);
+        std::tie(meet, left) = contacts_after_move(w, trial, meeting, near, clearance);
+        const bool new_contact = std::any_of(meet.begin(), meet.end(), [&](const TriangleIndexPair& p) {
+          return !std::binary_search(meeting.begin(), meeting.end(), p);
+        });
+        if (!new_contact && meet.size() + left.size() < meeting.size() + near.size()) {
+          crust.vertices = trial.points, w = std::move(trial), helped = true;
+          break;
+        }
+        unchoose_contacts(meet, meeting, w, movable, chosen);
       }
-      unchoose_contacts(meet, meeting, w, movable, chosen);
     }
     if (!helped) break;
     near = std::move(left), meeting = std::move(meet);
@@ -709,15 +800,41 @@ EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progre
   if (progress) progress(Phase::Crust, 0.995);
   // Crossings on more than 1 polygon in 50 are no local defect: CGAL's
   // regions would grow over the whole crust. It is reported as it is.
-  const std::vector<std::int64_t> bad_polygons = polygons_not_embedded(contacts);
-  if (!bad_polygons.empty() && bad_polygons.size() * 50 <= crust.faces.size()) {
-    counts = repair_crossings(crust, bad_polygons, pairs_found, as_written, clearance);
-    // A repair that left no pair and followed no near pair leaves contacts,
-    // if any, only among the polygons it made (written last).
-    const std::size_t first_changed = near_found == 0 && counts.pairs_left == 0 ? counts.polygons_as_before : 0;
-    contacts = contacts_as_written(crust, as_written, clearance, first_changed);
+  // Pushing near sheets apart can leave crossings CGAL's repair clears
+  // (two plates 0.04 apart at 200k samples: 45 pairs after the repair, 12
+  // left by the push, none after a second round), so the two go round
+  // again while that helps.
+  PairsLeft left{contacts.meeting.size(), contacts.near.size()};
+  bool untangled = false;
+  for (int round = 0; round < 4; ++round) {
+    const std::vector<std::int64_t> bad_polygons = polygons_not_embedded(contacts);
+    if (!bad_polygons.empty() && bad_polygons.size() * 50 <= crust.faces.size()) {
+      const EmbeddingCounts repaired =
+          repair_crossings(crust, bad_polygons, contacts.meeting.size(), as_written, clearance);
+      counts.faces_retriangulated += repaired.faces_retriangulated;
+      // A repair that left no pair and followed no near pair leaves contacts,
+      // if any, only among the polygons it made (written last).
+      const bool only_new = round == 0 && near_found == 0 && repaired.pairs_left == 0;
+      const std::size_t first_changed = only_new ? repaired.polygons_as_before : 0;
+      contacts = contacts_as_written(crust, as_written, clearance, first_changed);
+    }
+    const PairsLeft now = separate_near_sheets(crust, as_written, clearance, std::move(contacts));
+    const bool better = now.meeting + now.near < left.meeting + left.near;
+    left = now;
+    if (now.meeting + now.near == 0) break;
+    contacts = contacts_as_written(crust, as_written, clearance);
+    if (now.meeting == 0 && !untangled) {
+      // Near sheets the push could not part: merge their tiny edges.
+      untangled = true;
+      EmbeddingCounts merged;
+      if (repair_around(crust, polygons_of(contacts.written, contacts.near), 2, Scope::kTangles,
+                        contacts.near.size(), as_written, merged))
+        counts.faces_retriangulated += merged.faces_retriangulated;
+      contacts = contacts_as_written(crust, as_written, clearance);
+      continue;
+    }
+    if (now.meeting == 0 || !better) break;
   }
-  const PairsLeft left = separate_near_sheets(crust, as_written, clearance, std::move(contacts));
   counts.pairs_found += near_found;
   counts.pairs_left = left.meeting + left.near;
   return counts;

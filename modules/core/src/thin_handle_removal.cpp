@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "internal/cluster_join.h"
 #include "internal/intentional_holes.h"
 #include "internal/power_diagram_stars.h"
 #include "internal/progress_ticker.h"
@@ -177,20 +178,86 @@ class LoopFreeGrowth {
   }
 
   // Cells kept out for loops that a later cell filled close nothing now.
+  // One at a time is not enough: in a sheet of cells near the size limit,
+  // a small cell closes a ring around a smaller one, which then closes a
+  // ring around the first; each alone closes a loop, together they fill a
+  // disc. So clusters of kept-out cells are then tried whole.
   void let_back_in(std::vector<std::int32_t>& kept_out) {
-    for (bool changed = true; changed;) {
-      changed = false;
-      std::vector<std::int32_t> still_out;
-      for (std::int32_t v : kept_out) {
-        if (closes_loop(v)) {
-          still_out.push_back(v);
-        } else {
-          join(v);
-          changed = true;
-        }
+    do {
+      while (let_back_singles(kept_out)) {
       }
-      kept_out.swap(still_out);
+    } while (let_back_clusters(kept_out));
+  }
+
+  bool let_back_singles(std::vector<std::int32_t>& kept_out) {
+    std::vector<std::int32_t> still_out;
+    for (std::int32_t v : kept_out) {
+      if (closes_loop(v)) still_out.push_back(v);
+      else join(v);
     }
+    const bool changed = still_out.size() < kept_out.size();
+    kept_out.swap(still_out);
+    return changed;
+  }
+
+  bool let_back_clusters(std::vector<std::int32_t>& kept_out) {
+    std::vector<std::int32_t> still_out;
+    for (const std::vector<std::int32_t>& cluster : clusters_of(kept_out)) {
+      if (cluster.size() > 1 && most_loops_made(cluster) <= 0) {
+        for (std::int32_t v : cluster) join(v);
+      } else {
+        still_out.insert(still_out.end(), cluster.begin(), cluster.end());
+      }
+    }
+    const bool changed = still_out.size() < kept_out.size();
+    kept_out.swap(still_out);
+    return changed;
+  }
+
+  // The kept-out cells in groups joined by edges of the triangulation, each
+  // sorted.
+  std::vector<std::vector<std::int32_t>> clusters_of(std::vector<std::int32_t> cells) const {
+    std::sort(cells.begin(), cells.end());
+    auto local = [&](std::int32_t u) {
+      const auto it = std::lower_bound(cells.begin(), cells.end(), u);
+      return it != cells.end() && *it == u ? static_cast<std::uint32_t>(it - cells.begin())
+                                           : UINT32_MAX;
+    };
+    UnionFind groups(cells.size());
+    for (std::uint32_t i = 0; i < cells.size(); ++i)
+      stars_.for_cells(cells[i], [&](std::int32_t c) {
+        for (std::int32_t u0 : pd_.cell_poles[c]) {
+          const std::uint32_t k = local(vertex_id(u0, infinite_));
+          if (k != UINT32_MAX) groups.unite(i, k);
+        }
+      });
+    std::vector<std::vector<std::int32_t>> clusters;
+    std::vector<std::uint32_t> slot(cells.size(), UINT32_MAX);
+    for (std::uint32_t i = 0; i < cells.size(); ++i) {
+      const std::uint32_t root = groups.find(i);
+      if (slot[root] == UINT32_MAX) {
+        slot[root] = static_cast<std::uint32_t>(clusters.size());
+        clusters.emplace_back();
+      }
+      clusters[slot[root]].push_back(cells[i]);
+    }
+    return clusters;
+  }
+
+  // At most how many loops joining the cluster makes. By Euler, the first
+  // Betti number changes by (components) + (cavities) - (Euler
+  // characteristic); the cavities grow at most by the outside parts of the
+  // cluster's link less one, and drop by one when it has none.
+  long most_loops_made(const std::vector<std::int32_t>& cluster) {
+    const ClusterJoin j = cluster_join(pd_, stars_, infinite_, cluster, member_);
+    std::vector<std::uint32_t> components;
+    for (std::int32_t u : j.grown_neighbours)
+      components.push_back(parts_.find(static_cast<std::uint32_t>(u)));
+    std::sort(components.begin(), components.end());
+    const long touched =
+        std::unique(components.begin(), components.end()) - components.begin();
+    const long cavities = j.outside_parts == 0 ? -1 : static_cast<long>(j.outside_parts) - 1;
+    return (1 - touched) + cavities - j.euler_change;
   }
 
   const PoleSet& poles_;
