@@ -323,8 +323,9 @@ void collapse_tiny_edges(Mesh& mesh, std::vector<Face>& faces, double limit) {
   }
 }
 
-// One pass of CGAL's repair around the faces, then back to float; the
-// pairs left, found among the triangles the pass changed.
+// One pass of CGAL's repair around the faces (after reshaping slivers or
+// collapsing tiny edges there, if the effort says so), then back to float;
+// the pairs left, found among the triangles the pass changed.
 std::vector<std::pair<Face, Face>> repair_pass(Mesh& mesh, const std::vector<Face>& faces, int rings,
                                                PassEffort effort, const MeshSnapshot& before,
                                                const Written& as_written) {
@@ -367,12 +368,14 @@ bool drop_bubbles(Mesh& mesh, std::size_t keep, bool may_part) {
   std::vector<std::uint32_t> order(pieces);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return faces[a] > faces[b]; });
-  const std::size_t smallest_kept = may_part ? faces[order[0]] : keep > 0 ? faces[order[keep - 1]] : 0;
+  // Bubbles are measured against the smallest piece kept, or when parting
+  // against the largest.
+  const std::size_t measure = may_part ? faces[order[0]] : keep > 0 ? faces[order[keep - 1]] : 0;
   std::vector<std::uint32_t> bubbles;
   for (std::size_t k = may_part ? 0 : keep; k < pieces; ++k) {
     const std::uint32_t b = order[k];
     if (open[b]) return false;
-    if (faces[b] * 100 <= smallest_kept) bubbles.push_back(b);
+    if (faces[b] * 100 <= measure) bubbles.push_back(b);
     else if (!may_part) return false;
   }
   PMP::remove_connected_components(mesh, bubbles, map);
@@ -821,19 +824,19 @@ EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progre
     const PairsLeft now = separate_near_sheets(crust, as_written, clearance, std::move(contacts));
     const bool better = now.meeting + now.near < left.meeting + left.near;
     left = now;
-    if (now.meeting + now.near == 0) break;
+    // Only near pairs left: the push could not part them, and merging
+    // their tiny edges is tried once; crossings left: again while it helps.
+    const bool only_near = now.meeting == 0;
+    if (now.near + now.meeting == 0 || (only_near ? untangled : !better)) break;
     contacts = contacts_as_written(crust, as_written, clearance);
-    if (now.meeting == 0 && !untangled) {
-      // Near sheets the push could not part: merge their tiny edges.
+    if (only_near) {
       untangled = true;
       EmbeddingCounts merged;
       if (repair_around(crust, polygons_of(contacts.written, contacts.near), 2, Scope::kTangles,
                         contacts.near.size(), as_written, merged))
         counts.faces_retriangulated += merged.faces_retriangulated;
       contacts = contacts_as_written(crust, as_written, clearance);
-      continue;
     }
-    if (now.meeting == 0 || !better) break;
   }
   counts.pairs_found += near_found;
   counts.pairs_left = left.meeting + left.near;
