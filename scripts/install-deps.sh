@@ -4,7 +4,7 @@
 #   scripts/install-deps.sh [--clang]   --clang: also clang and its sanitizer
 #                                       and libFuzzer runtime (scripts/fuzz.sh)
 set -euo pipefail
-packages=(cmake g++ make pkg-config libcgal-dev libpcl-dev libopenmesh-dev libeigen3-dev
+packages=(cmake g++ make pkg-config libcgal-dev libgudhi-dev libpcl-dev libopenmesh-dev libeigen3-dev
           libflann-dev libboost-all-dev libtbb-dev libcli11-dev libgtest-dev libbenchmark-dev
           chromium python3  # --snapshot and the report's browser test (tests/report)
           pybind11-dev python3-dev python3-numpy python3-pytest)  # modules/python, tests/python

@@ -80,6 +80,9 @@ void add_practical_options(CLI::App& cli, Options& o) {
       ->capture_default_str();
   cli.add_flag("--keep-voids", o.keep_voids,
                "Keep empty voids enclosed by the solid (default: filled)");
+  cli.add_flag("--locate-handles,!--no-locate-handles", o.locate_handles,
+               "Find where each handle and tunnel the solid keeps is thinnest (summary, --json)")
+      ->capture_default_str();
   cli.add_flag("!--keep-self-intersections", o.repair_self_intersections,
                "Skip the repair of crossing or touching triangles of the written crust "
                "(default: repaired)");

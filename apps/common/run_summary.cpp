@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "run_summary.h"
 
+#include <algorithm>
+
 namespace powercrust::app {
 namespace {
 
@@ -11,6 +13,40 @@ std::string line(const char* format, std::size_t a, std::size_t b = 0) {
 }
 
 }  // namespace
+
+std::string handle_sites_line(const std::vector<HandleSite>& sites) {
+  std::size_t count[2] = {0, 0};
+  double thinnest[2] = {0, 0};
+  for (const HandleSite& h : sites) {
+    const int k = h.kind == HandleSite::Kind::Bridge ? 0 : 1;
+    if (count[k] == 0 || h.size < thinnest[k]) thinnest[k] = h.size;
+    count[k] += h.loops;
+  }
+  if (sites.empty()) return "handles kept      none";
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "handles kept      %zu bridges (thinnest %.3g spacings), %zu tunnels (%.3g)",
+                count[0], thinnest[0], count[1], thinnest[1]);
+  return text;
+}
+
+std::vector<std::string> handle_site_lines(const std::vector<HandleSite>& sites, std::size_t limit) {
+  std::vector<const HandleSite*> order;
+  for (const HandleSite& h : sites) order.push_back(&h);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const HandleSite* a, const HandleSite* b) { return a->size < b->size; });
+  std::vector<std::string> lines;
+  for (std::size_t k = 0; k < order.size() && k < limit; ++k) {
+    const HandleSite& h = *order[k];
+    char text[200];
+    std::snprintf(text, sizeof text, "  %s at (%.6g, %.6g, %.6g), ball radius %.4g (%.1f spacings)%s",
+                  h.kind == HandleSite::Kind::Bridge ? "bridge" : "tunnel", h.center.x(),
+                  h.center.y(), h.center.z(), h.radius, h.size,
+                  h.loops > 1 ? (", closes " + std::to_string(h.loops) + " loops").c_str() : "");
+    lines.push_back(text);
+  }
+  return lines;
+}
 
 std::vector<std::string> practical_part_report(const Statistics& s, const Options& o) {
   std::vector<std::string> lines;
@@ -61,6 +97,10 @@ void print_summary(const Result& r, const Options& o, const SurfaceTopology& t, 
                s.crust_self_intersections_found - s.crust_self_intersections_left,
                s.crust_self_intersections_left, s.crust_faces_retriangulated);
   for (const std::string& l : practical_part_report(s, o)) std::fprintf(out, "%s\n", l.c_str());
+  if (o.locate_handles) {
+    std::fprintf(out, "%s\n", handle_sites_line(r.handles).c_str());
+    for (const std::string& l : handle_site_lines(r.handles, 10)) std::fprintf(out, "%s\n", l.c_str());
+  }
   std::fprintf(out, "closed 2-manifold %s, oriented %s, genus %ld, %zu component(s)\n",
                t.closed() && t.manifold() ? "yes" : "NO", t.oriented() ? "yes" : "NO",
                t.genus(), t.components);

@@ -15,6 +15,13 @@ namespace powercrust::app {
 // each, e.g. "noise test        812 poles discarded, 0 samples without poles".
 std::vector<std::string> practical_part_report(const Statistics& stats, const Options& options);
 
+// How many loops the solid keeps and how thin the thinnest is, e.g.
+// "handles kept      2 bridges (thinnest 4.1 spacings), 2 tunnels (6.3)".
+std::string handle_sites_line(const std::vector<HandleSite>& sites);
+
+// The `limit` thinnest sites, a line each: kind, centre, ball radius.
+std::vector<std::string> handle_site_lines(const std::vector<HandleSite>& sites, std::size_t limit);
+
 // The counts of a run and whether its crust bounds a solid, for people.
 void print_summary(const Result& result, const Options& options, const SurfaceTopology& topology,
                    std::FILE* out);

@@ -63,6 +63,9 @@ void add_arguments(CLI::App& cli, Arguments& a) {
   // Measured on the bunny: genus 10 and a second, 7-face component
   // without it; genus 8 and one component with lambda 0.2.
   a.crust.noise_lambda = 0.2;
+  // A handle the scans do not support is what a user looks for first:
+  // say where each one is.
+  a.crust.locate_handles = true;
   powercrust::app::add_algorithm_options(cli, a.crust);
 }
 

@@ -63,8 +63,13 @@ void apply_arguments(Arguments& a) {
 }
 
 scan2solid::CrustSummary crust_summary(const powercrust::Result& result,
-                                       const powercrust::Options& options) {
+                                       const powercrust::Options& options,
+                                       const scan2solid::PipelineResult& scans) {
   scan2solid::CrustSummary c;
+  c.handles_located = options.locate_handles;
+  std::vector<bool> left_out;
+  for (const auto& s : scans.report.scans) left_out.push_back(s.left_out);
+  c.handles = scan2solid::handle_support(result.handles, scans.scans, left_out);
   c.removed = powercrust::app::practical_part_report(result.stats, options);
   c.samples = result.samples.size();
   c.components_removed = result.stats.components_removed;
@@ -101,7 +106,7 @@ int run(Arguments& a) {
   const powercrust::Result result = powercrust::app::interruptible(  // Ctrl-C cancels it
       [&] { return powercrust::reconstruct(scans.points, a.crust, crust_progress.callback()); });
   summary.has_crust = true;
-  summary.crust = crust_summary(result, a.crust);
+  summary.crust = crust_summary(result, a.crust, scans);
 
   scan2solid::app::write_outputs(plan, result, summary, start);
   if (!a.quiet) scan2solid::print_summary(summary, stderr);

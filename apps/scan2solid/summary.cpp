@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "summary.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace scan2solid {
 namespace {
+
+constexpr std::size_t kHandlesShown = 10;
 
 struct Units {
   double scale;
@@ -67,6 +71,47 @@ void print_crust(const CrustSummary& c, std::FILE* out) {
                t.components);
 }
 
+std::string handle_line(const HandleSupport& h, const PipelineReport& r) {
+  const Units u = units_of(r);
+  const Point c = h.site.center * u.scale;
+  char text[240];
+  std::snprintf(text, sizeof text, "  %-6s at (%.2f, %.2f, %.2f)%s, ball %s (%.1f spacings)",
+                h.site.kind == powercrust::HandleSite::Kind::Bridge ? "bridge" : "tunnel", c.x(),
+                c.y(), c.z(), *u.name ? " mm" : "", length(h.site.radius, u).c_str(), h.site.size);
+  std::string line = text;
+  if (h.site.loops > 1) line += ", closes " + std::to_string(h.site.loops) + " loops";
+  line += ", " + std::to_string(h.scans.size()) + " scans";
+  for (std::size_t k = 0; k < h.scans.size() && k < 3; ++k)
+    line += (k ? ", " : ": ") + r.scans[h.scans[k].scan].name + " " +
+            std::to_string(h.scans[k].points);
+  return line + (h.scans.size() > 3 ? ", ..." : "");
+}
+
+// The thinnest first: the likeliest to be an artefact of the scans.
+void print_handles(const RunSummary& s, std::FILE* out) {
+  const CrustSummary& c = s.crust;
+  if (!c.handles_located) return;
+  std::size_t bridges = 0;
+  std::size_t loops = 0;
+  for (const HandleSupport& h : c.handles) {
+    loops += h.site.loops;
+    if (h.site.kind == powercrust::HandleSite::Kind::Bridge) bridges += h.site.loops;
+  }
+  if (c.handles.empty()) {
+    std::fprintf(out, "handles kept      none\n");
+    return;
+  }
+  std::fprintf(out, "handles kept      %zu bridges, %zu tunnels (the %zu thinnest below; all in --json)\n",
+               bridges, loops - bridges, std::min<std::size_t>(kHandlesShown, c.handles.size()));
+  std::vector<const HandleSupport*> order;
+  for (const HandleSupport& h : c.handles) order.push_back(&h);
+  std::stable_sort(order.begin(), order.end(), [](const HandleSupport* a, const HandleSupport* b) {
+    return a->site.size < b->site.size;
+  });
+  for (std::size_t k = 0; k < order.size() && k < kHandlesShown; ++k)
+    std::fprintf(out, "%s\n", handle_line(*order[k], s.pipeline).c_str());
+}
+
 void print_times(const RunSummary& s, std::FILE* out) {
   std::fprintf(out, "time:");
   for (int i = 0; i < kStageCount; ++i)
@@ -86,6 +131,7 @@ void print_summary(const RunSummary& s, std::FILE* out) {
   print_pose_search(s.pipeline, out);
   print_points(s.pipeline, out);
   if (s.has_crust) print_crust(s.crust, out);
+  if (s.has_crust) print_handles(s, out);
   print_times(s, out);
   for (const std::string& note : s.pipeline.notes) std::fprintf(out, "note: %s\n", note.c_str());
   for (const std::string& path : s.outputs) std::fprintf(out, "wrote %s\n", path.c_str());

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "powercrust/scan/handle_support.h"
 #include "powercrust/scan/pipeline.h"
 #include "scan_namespace.h"
 #include "powercrust/progress.h"
@@ -23,6 +24,10 @@ struct CrustSummary {
   // Triangle pairs of the crust as written that crossed, touched or came
   // nearer than the clearance, before the repair and after it.
   std::size_t self_intersections_found = 0, self_intersections_left = 0;
+  // Where each handle and tunnel the solid keeps is thinnest, and which
+  // scans sampled the surface there (Options::locate_handles).
+  bool handles_located = false;
+  std::vector<HandleSupport> handles;
   std::array<double, powercrust::kPhaseCount> phase_seconds{};
 };
 

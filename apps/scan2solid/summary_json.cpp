@@ -108,6 +108,30 @@ void write_crust(std::ostream& out, const CrustSummary& c) {
       << ", \"self_intersections_left\": " << c.self_intersections_left << "},\n";
 }
 
+std::string point(const powercrust::Point& p) {
+  return "[" + number(p.x()) + ", " + number(p.y()) + ", " + number(p.z()) + "]";
+}
+
+// "handles": [{"kind": "bridge", "center": [...], "radius": r, "spacings": s,
+//   "scans": [{"scan": "name", "points": n}, ...]}, ...]
+void write_handles(std::ostream& out, const CrustSummary& c, const PipelineReport& r) {
+  if (!c.handles_located) return;
+  out << "  \"handles\": [";
+  for (std::size_t i = 0; i < c.handles.size(); ++i) {
+    const HandleSupport& h = c.handles[i];
+    out << (i ? ",\n    " : "\n    ") << "{\"kind\": "
+        << (h.site.kind == powercrust::HandleSite::Kind::Bridge ? "\"bridge\"" : "\"tunnel\"")
+        << ", \"center\": " << point(h.site.center) << ", \"radius\": " << number(h.site.radius)
+        << ", \"spacings\": " << number(h.site.size) << ", \"loops\": " << h.site.loops << ", \"points_in_reach\": " << h.points
+        << ", \"scans\": [";
+    for (std::size_t k = 0; k < h.scans.size(); ++k)
+      out << (k ? ", " : "") << "{\"scan\": " << quoted(r.scans[h.scans[k].scan].name)
+          << ", \"points\": " << h.scans[k].points << "}";
+    out << "]}";
+  }
+  out << "\n  ],\n";
+}
+
 void write_times(std::ostream& out, const RunSummary& s) {
   out << "  \"seconds\": {";
   for (int i = 0; i < kStageCount; ++i)
@@ -130,6 +154,7 @@ std::string summary_json(const RunSummary& s) {
   write_pose_graph(out, s.pipeline);
   write_points(out, s.pipeline);
   if (s.has_crust) write_crust(out, s.crust);
+  if (s.has_crust) write_handles(out, s.crust, s.pipeline);
   write_times(out, s);
   out << "  \"notes\": " << strings(s.pipeline.notes) << ",\n  \"outputs\": " << strings(s.outputs)
       << "\n}\n";

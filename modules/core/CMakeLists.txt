@@ -13,6 +13,7 @@ powercrust_module_library(core
   src/thin_handle_removal.cpp
   src/cluster_join.cpp
   src/stray_pieces.cpp
+  src/handle_locations.cpp
   src/sharp_corners.cpp
   src/crust_extraction.cpp
   src/crust_cleanup.cpp
@@ -29,3 +30,6 @@ powercrust_module_library(core
 target_link_libraries(powercrust_core PUBLIC Eigen3::Eigen PRIVATE powercrust_cgal)
 # jet_smooth_point_set fits its jets with Eigen.
 set_source_files_properties(src/noise_smoothing.cpp PROPERTIES COMPILE_DEFINITIONS CGAL_EIGEN3_ENABLED)
+# GUDHI (header-only, Debian libgudhi-dev, in the system include path)
+# counts the persistent loops of the labeled cells.
+find_path(GUDHI_INCLUDE_DIR gudhi/Persistent_cohomology.h REQUIRED)

@@ -21,6 +21,7 @@ powercrust_module_library(scan
   src/scan_merge.cpp
   src/pose_search.cpp
   src/pipeline.cpp
+  src/handle_support.cpp
   # PCL
   src/ply_points_pcl.cpp
   src/pcd_points.cpp

@@ -6,6 +6,7 @@ powercrust_add_test(core_tests
   test_practical_parts.cpp
   test_pole_thinning.cpp
   test_small_handle_removal.cpp
+  test_handle_locations.cpp
   test_sharp_corners.cpp
   test_stray_pieces.cpp
   test_valid_solid.cpp

@@ -261,6 +261,14 @@ TEST(pcl_power_crust_parameters, OptionsReachTheAlgorithm) {
   ASSERT_FALSE(inner.polygons.empty()) << pc.getLastError();
   EXPECT_EQ(pc.getResult()->stats.outliers_removed, 1u);
   EXPECT_EQ(pc.getResult()->input_to_sample.back(), kNoSample);
+
+  // Locating handles reaches the core: a sphere keeps none, and says so only when asked.
+  EXPECT_FALSE(pc.getLocateHandles());
+  pc.setLocateHandles(true);
+  EXPECT_TRUE(pc.getOptions().locate_handles);
+  pc.reconstruct(inner);
+  ASSERT_FALSE(inner.polygons.empty()) << pc.getLastError();
+  EXPECT_TRUE(pc.getResult()->handles.empty());
 }
 
 }  // namespace

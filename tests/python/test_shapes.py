@@ -21,6 +21,18 @@ def test_torus_has_genus_1(torus_points):
     assert (r.genus, r.components) == (1, 1)
 
 
+def test_the_torus_handle_is_located_in_its_tube(torus_points):
+    assert powercrust.reconstruct(torus_points).handles == []  # off by default
+    r = powercrust.reconstruct(torus_points, locate_handles=True)
+    kinds = sorted(h["kind"] for h in r.handles)
+    assert kinds == ["bridge", "tunnel"]
+    bridge = next(h for h in r.handles if h["kind"] == "bridge")
+    x, y, z = bridge["center"]
+    assert abs(np.hypot(np.hypot(x, y) - 1.0, z)) < 0.05  # on the core circle
+    assert abs(bridge["radius"] - 0.35) < 0.04  # the tube's radius
+    assert r.poles.labels[bridge["pole"]] == 1
+
+
 def test_arrays_are_consistent(sphere_points):
     r = powercrust.reconstruct(sphere_points)
     m, f = len(r.vertices), len(r.face_offsets) - 1

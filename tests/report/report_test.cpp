@@ -92,6 +92,26 @@ TEST(ReportPageMarkers, OneLayerPerRepairKindAtThePoleCentres) {
   EXPECT_EQ(layers[1].positions, (std::vector<float>{4, 5, 6}));
 }
 
+TEST(ReportPageMarkers, KeptHandlesAreALayerPerKindAtTheirThinnestBalls) {
+  powercrust::Result r;
+  using K = powercrust::HandleSite::Kind;
+  r.handles.resize(3);
+  r.handles[0].kind = K::Bridge;
+  r.handles[0].center = {1, 2, 3};
+  r.handles[1].kind = K::Bridge;
+  r.handles[1].center = {4, 5, 6};
+  r.handles[2].kind = K::Tunnel;
+  r.handles[2].center = {7, 8, 9};
+  const auto layers = pri::handle_markers(r, 1);
+  ASSERT_EQ(layers.size(), 2u);
+  EXPECT_EQ(layers[0].id, "kept-bridge");
+  EXPECT_EQ(layers[0].count, 2u);
+  EXPECT_EQ(layers[0].positions, (std::vector<float>{1, 2, 3}));  // limit 1 per kind
+  EXPECT_EQ(layers[1].id, "kept-tunnel");
+  EXPECT_EQ(layers[1].positions, (std::vector<float>{7, 8, 9}));
+  EXPECT_TRUE(pri::handle_markers(powercrust::Result{}, 10).empty());
+}
+
 TEST(ReportPageMarkers, HolesAreTheBoundaryEdges) {
   powercrust::mesh::PolyMesh m;
   const auto a = m.add_vertex({0, 0, 0}), b = m.add_vertex({1, 0, 0}), c = m.add_vertex({1, 1, 0}),

@@ -10,6 +10,7 @@ powercrust_add_test(scan2solid_tests
   merge_test.cpp
   pose_search_test.cpp
   scan_readers_test.cpp
+  handle_support_test.cpp
 )
 target_link_libraries(scan2solid_tests PRIVATE PowerCrust::scan)
 target_compile_definitions(scan2solid_tests PRIVATE POWERCRUST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

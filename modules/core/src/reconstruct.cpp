@@ -11,6 +11,7 @@
 #include "internal/ball_refinement.h"
 #include "internal/crust_cleanup.h"
 #include "internal/crust_extraction.h"
+#include "internal/handle_locations.h"
 #include "internal/intentional_holes.h"
 #include "internal/labeling.h"
 #include "internal/pole_set.h"
@@ -218,6 +219,17 @@ void remove_new_handles(const internal::PoleSet& poles, const internal::PowerDia
   record_handle_repairs(before, labels, r);
 }
 
+// On the final diagram's balls; the sites then name poles.
+void locate_handles(const internal::PoleSet& poles, const internal::PowerDiagram& diagram,
+                    const FinalBalls& balls, Result& r) {
+  const std::vector<double> pole_spacing = internal::pole_spacing(poles);
+  std::vector<double> spacing(balls.ball_pole.size());
+  for (std::size_t b = 0; b < spacing.size(); ++b) spacing[b] = pole_spacing[balls.ball_pole[b]];
+  r.handles = internal::locate_handles(
+      diagram, internal::LabeledBalls{balls.centers, balls.radii, spacing, balls.labels});
+  for (HandleSite& site : r.handles) site.pole = static_cast<Index>(balls.ball_pole[site.pole]);
+}
+
 FinalBalls all_balls(const internal::PoleSet& poles, const std::vector<PoleLabel>& labels) {
   FinalBalls fb{std::vector<std::int32_t>(poles.size()), poles.centers, poles.radii, labels};
   for (std::size_t p = 0; p < poles.size(); ++p) fb.ball_pole[p] = static_cast<std::int32_t>(p);
@@ -277,6 +289,7 @@ Result reconstruct(const std::vector<Point>& points, const Options& options,
     throw Error(r.stats.inner_poles == 0
                     ? "no pole was labeled inner: the points enclose no volume"
                     : "the sharp-corner pass, offset or simplification removed every inner ball");
+  if (options.locate_handles) locate_handles(poles, diagram, balls, r);
 
   r.crust = internal::extract_crust(diagram, balls.labels, hole_filter(poles, balls, options),
                                     r.stats.degenerate_faces_dropped, r.stats.faces_omitted_holes,

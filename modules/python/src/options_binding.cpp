@@ -37,6 +37,8 @@ void bind_options(py::module_& m) {
       .def_readwrite("min_component_volume", &Options::min_component_volume,
                      "Remove pieces below this x the largest piece's volume, [0, 1).")
       .def_readwrite("keep_voids", &Options::keep_voids, "Keep enclosed voids.")
+      .def_readwrite("locate_handles", &Options::locate_handles,
+                     "Find where each kept handle and tunnel is thinnest (Result.handles).")
       .def_readwrite("repair_self_intersections", &Options::repair_self_intersections,
                      "Repair crossing or touching triangles of the written crust.")
       .def_readwrite("weld_tolerance", &Options::weld_tolerance,

@@ -79,6 +79,10 @@ void bind_parts(py::class_<ResultObject>& c) {
                              "(r, 2) uint32 rows (kind, pole): poles relabeled after the "
                              "labeling; kind 0 tunnel filled, 1 bridge cut, 2 component "
                              "removed, 3 void filled.")
+      .def_property_readonly("handles", &ResultObject::handles,
+                             "list of dicts (kind 'bridge' or 'tunnel', center, radius, "
+                             "spacings, loops, pole): where each loop the solid keeps is "
+                             "thinnest; empty unless locate_handles=True.")
       .def_property_readonly("stats", &ResultObject::stats,
                              "dict: every count of powercrust::Statistics (samples, poles, "
                              "crust_faces, tunnels_filled, ...).")

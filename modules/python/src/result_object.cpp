@@ -99,6 +99,23 @@ py::object ResultObject::repairs() {
   });
 }
 
+py::object ResultObject::handles() {
+  return cached(handles_, [&] {
+    py::list sites;
+    for (const HandleSite& h : r_->handles) {
+      py::dict d;
+      d["kind"] = h.kind == HandleSite::Kind::Bridge ? "bridge" : "tunnel";
+      d["center"] = py::make_tuple(h.center.x(), h.center.y(), h.center.z());
+      d["radius"] = h.radius;
+      d["spacings"] = h.size;
+      d["loops"] = h.loops;
+      d["pole"] = h.pole;
+      sites.append(d);
+    }
+    return py::object(sites);
+  });
+}
+
 py::object ResultObject::poles() {
   return cached(poles_, [&] {
     const std::vector<Pole>& p = r_->poles;

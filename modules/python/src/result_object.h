@@ -34,6 +34,7 @@ class ResultObject {
   pybind11::object samples();
   pybind11::object input_to_sample();
   pybind11::object repairs();
+  pybind11::object handles();
   pybind11::object poles();
   pybind11::object medial_axis();
   pybind11::array_t<Index> triangles() const;
@@ -54,7 +55,7 @@ class ResultObject {
   std::optional<SurfaceTopology> topology_;
   pybind11::object vertices_, face_offsets_, face_indices_, inner_pole_, outer_pole_;
   pybind11::object inner_radius_, outer_radius_, thickness_, lfs_, samples_, input_to_sample_;
-  pybind11::object repairs_, poles_, medial_axis_;
+  pybind11::object repairs_, handles_, poles_, medial_axis_;
 };
 
 // Registers Result, Poles and MedialAxis on the module.

@@ -56,7 +56,9 @@ std::string axis_json(const Result& result, const PageBudget& budget) {
 
 std::string markers_json(const Result& result, const mesh::PolyMesh& crust, const PageBudget& b) {
   std::string out = "\"markers\":[";
-  for (const MarkerLayer& m : repair_markers(result, b.markers_per_kind)) {
+  std::vector<MarkerLayer> layers = repair_markers(result, b.markers_per_kind);
+  for (MarkerLayer& m : handle_markers(result, b.markers_per_kind)) layers.push_back(std::move(m));
+  for (const MarkerLayer& m : layers) {
     if (out.back() != '[') out += ",";
     out += "{\"id\":" + json_string(m.id) + ",\"label\":" + json_string(m.label) +
            ",\"colour\":" + json_string(m.colour) + ",\"count\":" + std::to_string(m.count) +

@@ -37,6 +37,22 @@ std::vector<MarkerLayer> repair_markers(const Result& result, std::size_t limit_
   return layers;
 }
 
+std::vector<MarkerLayer> handle_markers(const Result& result, std::size_t limit_per_kind) {
+  std::vector<MarkerLayer> layers{
+      {"kept-bridge", "Handles kept: the thinnest ball of each bridge", "#ff8c00", 0, {}},
+      {"kept-tunnel", "Tunnels kept: the thinnest ball through each hole", "#00b4d8", 0, {}}};
+  for (const HandleSite& site : result.handles) {
+    MarkerLayer& layer = layers[site.kind == HandleSite::Kind::Bridge ? 0 : 1];
+    if (layer.count++ >= limit_per_kind) continue;
+    const Point& c = site.center;
+    layer.positions.insert(layer.positions.end(), {float(c.x()), float(c.y()), float(c.z())});
+  }
+  std::vector<MarkerLayer> kept;
+  for (MarkerLayer& layer : layers)
+    if (layer.count > 0) kept.push_back(std::move(layer));
+  return kept;
+}
+
 std::vector<float> boundary_segments(const mesh::PolyMesh& crust, std::size_t& edges) {
   std::vector<float> out;
   edges = 0;

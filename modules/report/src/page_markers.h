@@ -20,6 +20,10 @@ struct MarkerLayer {
 // centres (tunnels filled, bridges cut, components removed, voids filled).
 std::vector<MarkerLayer> repair_markers(const Result& result, std::size_t limit_per_kind);
 
+// The thinnest ball of each handle the solid keeps (Result::handles): one
+// layer for the bridges, one for the tunnels, where any were located.
+std::vector<MarkerLayer> handle_markers(const Result& result, std::size_t limit_per_kind);
+
 // The crust's boundary edges (holes left open) as segment end points;
 // `edges` receives their number.
 std::vector<float> boundary_segments(const mesh::PolyMesh& crust, std::size_t& edges);

@@ -126,6 +126,15 @@ struct Options {
   double min_component_volume = 1e-3;
   bool keep_voids = false;
 
+  // Locate the loops the labeled solid keeps (Result::handles): for each
+  // handle and each tunnel, the ball where it is thinnest, from the
+  // persistent homology of the inner and of the outer cells grown largest
+  // ball first (GUDHI's persistent cohomology on the regular
+  // triangulation). It reads the labels and changes nothing. Off by
+  // default: measured on the Berger scans it adds 0.8-1.5 s to 9-11 s
+  // (both cores) and 30% to the peak memory; scan2solid turns it on.
+  bool locate_handles = false;
+
   // Crust vertices closer than this (relative to the samples' bounding-box
   // diagonal) along a crust edge become one vertex. Where many polar balls
   // meet near a sample, the power diagram has faces and edges far below any

@@ -63,6 +63,23 @@ struct Repair {
   Index pole;
 };
 
+// Where a loop of the solid is thinnest, for every loop the solid keeps
+// (Result::handles): a persistent class of the union of same-label cells
+// grown largest ball first, born at this ball. A bridge is a loop through
+// the solid (a handle: its thinnest cut is about this ball's diameter); a
+// tunnel is a loop of the outside through a hole of the solid (the hole is
+// about this ball's diameter across). A closed surface of genus g bounding
+// one piece without voids has g loops of each kind.
+struct HandleSite {
+  enum class Kind : std::uint8_t { Bridge, Tunnel };
+  Kind kind = Kind::Bridge;
+  Index pole = 0;  // the ball where the loop closes (an index into Result::poles)
+  Point center = Point::Zero();
+  double radius = 0;
+  double size = 0;  // radius / the local sample spacing
+  unsigned loops = 1;  // independent loops closed at this ball (usually 1)
+};
+
 struct Statistics {
   std::size_t input_points = 0;
   std::size_t samples = 0;             // after merging duplicates
@@ -130,6 +147,9 @@ struct Result {
 
   // Every pole relabeled after the labeling, in the order it happened.
   std::vector<Repair> repairs;
+  // The loops of the labeled solid, bridges first, each side by size
+  // (Options::locate_handles; empty otherwise).
+  std::vector<HandleSite> handles;
 
   Crust crust;
   PowerShape power_shape;

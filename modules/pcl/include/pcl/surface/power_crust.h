@@ -96,6 +96,9 @@ class PowerCrust : public pcl::SurfaceReconstruction<PointInT> {
   double getMinComponentVolume() const { return options_.min_component_volume; }
   void setKeepVoids(bool keep) { options_.keep_voids = keep; }
   bool getKeepVoids() const { return options_.keep_voids; }
+  // Where each kept handle is thinnest: getResult()->handles.
+  void setLocateHandles(bool locate) { options_.locate_handles = locate; }
+  bool getLocateHandles() const { return options_.locate_handles; }
   void setRepairSelfIntersections(bool repair) { options_.repair_self_intersections = repair; }
   bool getRepairSelfIntersections() const { return options_.repair_self_intersections; }
   void setNumberOfThreads(unsigned threads) { options_.threads = threads; }
