@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "run_summary.h"
 
-#include <algorithm>
-
 namespace powercrust::app {
 namespace {
 
@@ -15,6 +13,7 @@ std::string line(const char* format, std::size_t a, std::size_t b = 0) {
 }  // namespace
 
 std::string handle_sites_line(const std::vector<HandleSite>& sites) {
+  if (sites.empty()) return "handles kept      none";
   std::size_t count[2] = {0, 0};
   double thinnest[2] = {0, 0};
   for (const HandleSite& h : sites) {
@@ -22,7 +21,6 @@ std::string handle_sites_line(const std::vector<HandleSite>& sites) {
     if (count[k] == 0 || h.size < thinnest[k]) thinnest[k] = h.size;
     count[k] += h.loops;
   }
-  if (sites.empty()) return "handles kept      none";
   char text[200];
   std::snprintf(text, sizeof text,
                 "handles kept      %zu bridges (thinnest %.3g spacings), %zu tunnels (%.3g)",
@@ -31,13 +29,9 @@ std::string handle_sites_line(const std::vector<HandleSite>& sites) {
 }
 
 std::vector<std::string> handle_site_lines(const std::vector<HandleSite>& sites, std::size_t limit) {
-  std::vector<const HandleSite*> order;
-  for (const HandleSite& h : sites) order.push_back(&h);
-  std::stable_sort(order.begin(), order.end(),
-                   [](const HandleSite* a, const HandleSite* b) { return a->size < b->size; });
   std::vector<std::string> lines;
-  for (std::size_t k = 0; k < order.size() && k < limit; ++k) {
-    const HandleSite& h = *order[k];
+  for (std::size_t k = 0; k < sites.size() && k < limit; ++k) {
+    const HandleSite& h = sites[k];
     char text[200];
     std::snprintf(text, sizeof text, "  %s at (%.6g, %.6g, %.6g), ball radius %.4g (%.1f spacings)%s",
                   h.kind == HandleSite::Kind::Bridge ? "bridge" : "tunnel", h.center.x(),

@@ -19,7 +19,8 @@ std::vector<std::string> practical_part_report(const Statistics& stats, const Op
 // "handles kept      2 bridges (thinnest 4.1 spacings), 2 tunnels (6.3)".
 std::string handle_sites_line(const std::vector<HandleSite>& sites);
 
-// The `limit` thinnest sites, a line each: kind, centre, ball radius.
+// The first `limit` sites (Result::handles: the thinnest), a line each:
+// kind, centre, ball radius.
 std::vector<std::string> handle_site_lines(const std::vector<HandleSite>& sites, std::size_t limit);
 
 // The counts of a run and whether its crust bounds a solid, for people.

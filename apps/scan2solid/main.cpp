@@ -70,6 +70,7 @@ scan2solid::CrustSummary crust_summary(const powercrust::Result& result,
   std::vector<bool> left_out;
   for (const auto& s : scans.report.scans) left_out.push_back(s.left_out);
   c.handles = scan2solid::handle_support(result.handles, scans.scans, left_out);
+  c.handles_line = powercrust::app::handle_sites_line(result.handles);
   c.removed = powercrust::app::practical_part_report(result.stats, options);
   c.samples = result.samples.size();
   c.components_removed = result.stats.components_removed;

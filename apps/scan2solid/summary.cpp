@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "summary.h"
 
-#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -88,28 +87,13 @@ std::string handle_line(const HandleSupport& h, const PipelineReport& r) {
 }
 
 // The thinnest first: the likeliest to be an artefact of the scans.
-void print_handles(const RunSummary& s, std::FILE* out) {
-  const CrustSummary& c = s.crust;
+void print_handles(const CrustSummary& c, const PipelineReport& r, std::FILE* out) {
   if (!c.handles_located) return;
-  std::size_t bridges = 0;
-  std::size_t loops = 0;
-  for (const HandleSupport& h : c.handles) {
-    loops += h.site.loops;
-    if (h.site.kind == powercrust::HandleSite::Kind::Bridge) bridges += h.site.loops;
-  }
-  if (c.handles.empty()) {
-    std::fprintf(out, "handles kept      none\n");
-    return;
-  }
-  std::fprintf(out, "handles kept      %zu bridges, %zu tunnels (the %zu thinnest below; all in --json)\n",
-               bridges, loops - bridges, std::min<std::size_t>(kHandlesShown, c.handles.size()));
-  std::vector<const HandleSupport*> order;
-  for (const HandleSupport& h : c.handles) order.push_back(&h);
-  std::stable_sort(order.begin(), order.end(), [](const HandleSupport* a, const HandleSupport* b) {
-    return a->site.size < b->site.size;
-  });
-  for (std::size_t k = 0; k < order.size() && k < kHandlesShown; ++k)
-    std::fprintf(out, "%s\n", handle_line(*order[k], s.pipeline).c_str());
+  std::fprintf(out, "%s\n", c.handles_line.c_str());
+  for (std::size_t k = 0; k < c.handles.size() && k < kHandlesShown; ++k)
+    std::fprintf(out, "%s\n", handle_line(c.handles[k], r).c_str());
+  if (c.handles.size() > kHandlesShown)
+    std::fprintf(out, "  (%zu more in --json)\n", c.handles.size() - kHandlesShown);
 }
 
 void print_times(const RunSummary& s, std::FILE* out) {
@@ -131,7 +115,7 @@ void print_summary(const RunSummary& s, std::FILE* out) {
   print_pose_search(s.pipeline, out);
   print_points(s.pipeline, out);
   if (s.has_crust) print_crust(s.crust, out);
-  if (s.has_crust) print_handles(s, out);
+  if (s.has_crust) print_handles(s.crust, s.pipeline, out);
   print_times(s, out);
   for (const std::string& note : s.pipeline.notes) std::fprintf(out, "note: %s\n", note.c_str());
   for (const std::string& path : s.outputs) std::fprintf(out, "wrote %s\n", path.c_str());

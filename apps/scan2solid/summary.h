@@ -27,7 +27,8 @@ struct CrustSummary {
   // Where each handle and tunnel the solid keeps is thinnest, and which
   // scans sampled the surface there (Options::locate_handles).
   bool handles_located = false;
-  std::vector<HandleSupport> handles;
+  std::string handles_line;            // "handles kept      ..." (run_summary.h)
+  std::vector<HandleSupport> handles;  // thinnest first
   std::array<double, powercrust::kPhaseCount> phase_seconds{};
 };
 

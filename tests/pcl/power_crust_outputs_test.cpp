@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include <pcl/surface/power_crust.h>
 
@@ -262,13 +263,26 @@ TEST(pcl_power_crust_parameters, OptionsReachTheAlgorithm) {
   EXPECT_EQ(pc.getResult()->stats.outliers_removed, 1u);
   EXPECT_EQ(pc.getResult()->input_to_sample.back(), kNoSample);
 
-  // Locating handles reaches the core: a sphere keeps none, and says so only when asked.
+  // Locating handles reaches the core: a torus's bridge and tunnel, only when asked.
+  std::vector<Point> torus;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> angle(0, 6.283185307179586);
+  for (int i = 0; i < 3000; ++i) {
+    const double u = angle(rng), v = angle(rng);
+    torus.emplace_back((1 + 0.4 * std::cos(v)) * std::cos(u), (1 + 0.4 * std::cos(v)) * std::sin(u),
+                       0.4 * std::sin(v));
+  }
+  pc.setOutlierFactor(0);
+  pc.setInputCloud(make_cloud_ptr<pcl::PointXYZ>(torus));
   EXPECT_FALSE(pc.getLocateHandles());
-  pc.setLocateHandles(true);
-  EXPECT_TRUE(pc.getOptions().locate_handles);
   pc.reconstruct(inner);
   ASSERT_FALSE(inner.polygons.empty()) << pc.getLastError();
   EXPECT_TRUE(pc.getResult()->handles.empty());
+  pc.setLocateHandles(true);
+  pc.reconstruct(inner);
+  ASSERT_FALSE(inner.polygons.empty()) << pc.getLastError();
+  ASSERT_EQ(pc.getResult()->handles.size(), 2u);
+  EXPECT_NE(pc.getResult()->handles[0].kind, pc.getResult()->handles[1].kind);
 }
 
 }  // namespace

@@ -68,7 +68,7 @@ class SideComplex {
       // The loop closes with the edge's later end: the smaller ball.
       sites.push_back(site_of(ball_[static_cast<std::size_t>(tree.filtration(birth))]));
     }
-    return one_per_ball(std::move(sites));
+    return sites;
   }
 
  private:
@@ -123,20 +123,6 @@ class SideComplex {
     tree.insert_simplex(simplex, entry);
   }
 
-  // A cell can close several loops at once (a ball where a ring of
-  // handles meets): one site, its loops counted. Thinnest first.
-  static std::vector<HandleSite> one_per_ball(std::vector<HandleSite> sites) {
-    std::stable_sort(sites.begin(), sites.end(), [](const HandleSite& a, const HandleSite& b) {
-      return a.size != b.size ? a.size < b.size : a.pole < b.pole;
-    });
-    std::vector<HandleSite> merged;
-    for (const HandleSite& s : sites) {
-      if (!merged.empty() && merged.back().pole == s.pole) ++merged.back().loops;
-      else merged.push_back(s);
-    }
-    return merged;
-  }
-
   HandleSite site_of(std::int32_t ball) const {
     HandleSite s;
     s.kind = side_ == PoleLabel::Inner ? HandleSite::Kind::Bridge : HandleSite::Kind::Tunnel;
@@ -155,6 +141,21 @@ class SideComplex {
   std::vector<std::int32_t> ball_;  // per rank
 };
 
+// A cell can close several loops at once (a ball where a ring of handles
+// meets): one site, its loops counted. Thinnest first, ties by pole, so
+// that a ball's sites are neighbours.
+std::vector<HandleSite> one_per_ball(std::vector<HandleSite> sites) {
+  std::stable_sort(sites.begin(), sites.end(), [](const HandleSite& a, const HandleSite& b) {
+    return a.size != b.size ? a.size < b.size : a.pole < b.pole;
+  });
+  std::vector<HandleSite> merged;
+  for (const HandleSite& s : sites) {
+    if (!merged.empty() && merged.back().pole == s.pole) ++merged.back().loops;
+    else merged.push_back(s);
+  }
+  return merged;
+}
+
 }  // namespace
 
 // The two sides are independent: one on each core where there are two.
@@ -169,7 +170,7 @@ std::vector<HandleSite> locate_handles(const PowerDiagram& diagram, const Labele
   tunnels_side();
 #endif
   sites.insert(sites.end(), tunnels.begin(), tunnels.end());
-  return sites;
+  return one_per_ball(std::move(sites));
 }
 
 }  // namespace powercrust::internal

@@ -147,8 +147,8 @@ struct Result {
 
   // Every pole relabeled after the labeling, in the order it happened.
   std::vector<Repair> repairs;
-  // The loops of the labeled solid, bridges first, each side by size
-  // (Options::locate_handles; empty otherwise).
+  // The loops of the labeled solid, thinnest first (HandleSite::size;
+  // Options::locate_handles; empty otherwise).
   std::vector<HandleSite> handles;
 
   Crust crust;

@@ -19,8 +19,8 @@ struct LabeledBalls {
 
 // Where each loop of the solid (bridges) and of its outside (tunnels) is
 // thinnest: the essential classes of the first persistent homology of the
-// union of same-label cells grown largest ball first. Sites name balls
-// (HandleSite::pole is a ball index here).
+// union of same-label cells grown largest ball first, thinnest first. Sites
+// name balls (HandleSite::pole is a ball index here).
 std::vector<HandleSite> locate_handles(const PowerDiagram& diagram, const LabeledBalls& balls);
 
 }  // namespace powercrust::internal
