@@ -11,3 +11,11 @@ add_executable(powercrust_compare compare_main.cpp child_process.cpp reference_r
 target_link_libraries(powercrust_compare PRIVATE PowerCrust::mesh powercrust_cgal)
 target_compile_definitions(powercrust_compare PRIVATE POWERCRUST_APP="$<TARGET_FILE:powercrust>")
 add_dependencies(powercrust_compare powercrust)
+
+# registration_compare: the scan module's own point-to-plane ICP against
+# PCL's IterativeClosestPointWithNormals, in one run (README.md, "scan2solid").
+add_executable(registration_compare registration_compare.cpp)
+target_link_libraries(registration_compare PRIVATE PowerCrust::scan)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(registration_compare PRIVATE CLI11::CLI11)
+endif()

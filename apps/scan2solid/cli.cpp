@@ -12,8 +12,17 @@ void add_pipeline_options(CLI::App& cli, Arguments& a) {
   cli.add_option("--icp-iterations", p.registration.icp_iterations, "Iterations per ICP run")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  cli.add_option("--icp", a.icp,
+                 "Point-to-plane ICP: own, or pcl (pcl::IterativeClosestPointWithNormals with "
+                 "PCL's normal and median-distance rejectors)")
+      ->check(CLI::IsMember({"own", "pcl"}))
+      ->capture_default_str();
   cli.add_option("--global", a.global, "Global alignment after pairwise ICP: rounds, lum or none")
       ->check(CLI::IsMember({"rounds", "lum", "none"}))
+      ->capture_default_str();
+  cli.add_option("--global-rounds", p.registration.global_rounds,
+                 "Rounds of the global step (each stops early once no scan moves)")
+      ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   cli.add_option("--voxel", p.voxel_leaf,
                  "Merge voxel leaf in input units (default: 1.5 x the sample spacing)")

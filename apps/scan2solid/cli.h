@@ -19,6 +19,7 @@ struct Arguments {
   std::vector<std::string> inputs;  // one .conf, or point files; none = the bunny
   std::string output, medial_axis, json, samples, write_conf;
   std::string global = "rounds";
+  std::string icp = "own";
   bool quiet = false;
   bool no_refine = false;
   bool ignore_poses = false;  // a .conf's poses are not used: found as for point files

@@ -12,6 +12,7 @@
 
 #include "app_main.h"
 #include "cli.h"
+#include "crust_step.h"
 #include "interrupt.h"
 #include "memory_limit.h"
 #include "options_cli.h"
@@ -21,7 +22,6 @@
 #include "powercrust/error.h"
 #include "powercrust/mesh/atomic_file.h"
 #include "powercrust/mesh/point_io.h"
-#include "powercrust/reconstruct.h"
 #include "run_summary.h"
 #include "powercrust/surface_check.h"
 #include "scan_progress.h"
@@ -60,6 +60,8 @@ void apply_arguments(Arguments& a) {
   r.global = a.global == "lum"    ? scan2solid::GlobalMethod::Lum
              : a.global == "none" ? scan2solid::GlobalMethod::None
                                   : scan2solid::GlobalMethod::Rounds;
+  r.icp_method = a.icp == "pcl" ? scan2solid::IcpMethod::Pcl : scan2solid::IcpMethod::Own;
+  a.pipeline.search.icp_method = r.icp_method;
 }
 
 scan2solid::CrustSummary crust_summary(const powercrust::Result& result,
@@ -99,17 +101,17 @@ int run(Arguments& a) {
   summary.pipeline = scans.report;
   powercrust::app::check_memory(scans.points.size(), a.input.memory);
 
-  // The core on the merged points in double precision, not pcl::PowerCrust:
-  // a PCL cloud holds floats, and measured on the bunny (bun.conf, defaults)
-  // the float-rounded cloud gives a crust with 2 self-intersecting triangle
-  // pairs (evaluate.py: not a valid solid) where the doubles give none.
   powercrust::app::TerminalProgress crust_progress(a.quiet);
-  const powercrust::Result result = powercrust::app::interruptible(  // Ctrl-C cancels it
-      [&] { return powercrust::reconstruct(scans.points, a.crust, crust_progress.callback()); });
+  const scan2solid::app::CrustOutput crust = powercrust::app::interruptible(  // Ctrl-C cancels it
+      [&] {
+        return scan2solid::app::crust_of_merged_scans(scans.points, a.crust,
+                                                      crust_progress.callback());
+      });
+  const powercrust::Result& result = *crust.result;
   summary.has_crust = true;
   summary.crust = crust_summary(result, a.crust, scans);
 
-  scan2solid::app::write_outputs(plan, result, summary, start);
+  scan2solid::app::write_outputs(plan, result, crust.solid, summary, start);
   if (!a.quiet) scan2solid::print_summary(summary, stderr);
   return summary.crust.topology.closed_oriented_manifold() ? 0 : 2;
 }

@@ -72,10 +72,9 @@ std::string conf_of(const Plan& plan, const RunSummary& summary) {
 
 }  // namespace
 
-void write_outputs(const Plan& plan, const powercrust::Result& result, RunSummary& summary,
-                   std::chrono::steady_clock::time_point start) {
+void write_outputs(const Plan& plan, const powercrust::Result& result, const pm::PolyMesh& solid,
+                   RunSummary& summary, std::chrono::steady_clock::time_point start) {
   const auto writing = std::chrono::steady_clock::now();
-  const pm::PolyMesh solid = pm::crust_mesh(result);
   const pm::PolyMesh medial_axis =
       plan.medial_axis.empty() ? pm::PolyMesh() : pm::medial_axis_mesh(result);
   if (!plan.folder.empty()) fs::create_directories(plan.folder);

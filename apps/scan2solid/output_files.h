@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "plan.h"
+#include "powercrust/mesh/poly_mesh.h"
 #include "powercrust/result.h"
 #include "summary.h"
 
@@ -14,7 +15,9 @@ namespace scan2solid::app {
 // summary (each atomically), and removes the files already written if a
 // later one fails. Fills summary.outputs, write_seconds and total_seconds
 // (counted from `start`).
-void write_outputs(const Plan& plan, const powercrust::Result& result, RunSummary& summary,
+// solid: the crust as pcl::PowerCrust made it (mesh::crust_mesh of result).
+void write_outputs(const Plan& plan, const powercrust::Result& result,
+                   const powercrust::mesh::PolyMesh& solid, RunSummary& summary,
                    std::chrono::steady_clock::time_point start);
 
 }  // namespace scan2solid::app

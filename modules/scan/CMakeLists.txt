@@ -26,6 +26,7 @@ powercrust_module_library(scan
   src/ply_points_pcl.cpp
   src/pcd_points.cpp
   src/scan_surface.cpp
+  src/pcl_icp.cpp
   src/lum_alignment.cpp
   src/outlier_filter.cpp
   src/coarse_alignment.cpp
@@ -36,5 +37,6 @@ target_link_libraries(powercrust_scan PUBLIC PowerCrust::core Eigen3::Eigen pcl_
   PRIVATE pcl_io pcl_search pcl_kdtree pcl_features pcl_filters pcl_registration)
 # GCC 12's -Warray-bounds misfires inside Eigen's Umeyama, which PCL's SVD
 # transformation estimation (used by SampleConsensusPrerejective)
-# instantiates: a known false positive in headers this project does not own.
-set_source_files_properties(src/coarse_alignment.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
+# and ICP instantiate: a known false positive in headers this project does
+# not own.
+set_source_files_properties(src/coarse_alignment.cpp src/pcl_icp.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)

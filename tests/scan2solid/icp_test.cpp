@@ -24,7 +24,9 @@ TEST(PointToPlane, TooFewMatchesGiveIdentity) {
   EXPECT_TRUE(point_to_plane_step({}).isApprox(Pose::Identity()));
 }
 
-TEST(Icp, RecoversASmallMotion) {
+class Icp : public ::testing::TestWithParam<IcpMethod> {};
+
+TEST_P(Icp, RecoversASmallMotion) {
   // Two samplings of the same patch, the second half a step off the first,
   // and placed 2 mm and 1.7 degrees away from where it belongs (identity).
   std::vector<ScanSurface> surfaces;
@@ -39,6 +41,7 @@ TEST(Icp, RecoversASmallMotion) {
   settings.end_distance = 0.003;
   settings.max_iterations = 50;
   settings.min_motion = 1e-6;
+  settings.method = GetParam();
   const auto samples = even_subset(surfaces[1].size(), 2000);
   const IcpOutcome out = align_scan({surfaces, poses}, 1, samples, {0}, settings);
   EXPECT_GT(out.matches, 1000u);
@@ -47,6 +50,11 @@ TEST(Icp, RecoversASmallMotion) {
     worst = std::max(worst, (out.pose * other[i] - other[i]).norm());
   EXPECT_LT(worst, 1e-4) << "after " << out.iterations << " iterations";
 }
+
+INSTANTIATE_TEST_SUITE_P(OwnAndPcl, Icp, ::testing::Values(IcpMethod::Own, IcpMethod::Pcl),
+                         [](const auto& info) {
+                           return info.param == IcpMethod::Own ? "Own" : "Pcl";
+                         });
 
 }  // namespace
 }  // namespace powercrust::scan

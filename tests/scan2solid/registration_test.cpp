@@ -37,14 +37,20 @@ class TwoScans : public ::testing::Test {
     scans_ = new std::vector<Scan>(test::load_bunny_scans({"bun000.ply", "bun045.ply"}));
   }
   static void TearDownTestSuite() { delete scans_; }
+  // The two scans with bun045 moved off; returns where the conf puts it.
+  static Pose perturbed(std::vector<Scan>& scans) {
+    scans = *scans_;
+    const Pose conf = scans[1].pose;
+    scans[1].pose = perturbation(centroid(scans[1].world_points())) * conf;
+    return conf;
+  }
   static std::vector<Scan>* scans_;
 };
 std::vector<Scan>* TwoScans::scans_ = nullptr;
 
 TEST_F(TwoScans, RecoversPerturbedPose) {
-  std::vector<Scan> scans = *scans_;
-  const Pose conf = scans[1].pose;
-  scans[1].pose = perturbation(centroid(scans[1].world_points())) * conf;
+  std::vector<Scan> scans;
+  const Pose conf = perturbed(scans);
   ASSERT_GT(largest_offset(scans[1], scans[1].pose, conf),
             0.004);  // a real offset: > 4 mm somewhere
 
@@ -81,13 +87,23 @@ TEST_F(TwoScans, NoRefineOnlyMeasures) {
 }
 
 TEST_F(TwoScans, LumAlsoRecoversPerturbedPose) {
-  std::vector<Scan> scans = *scans_;
-  const Pose conf = scans[1].pose;
-  scans[1].pose = perturbation(centroid(scans[1].world_points())) * conf;
+  std::vector<Scan> scans;
+  perturbed(scans);
   RegistrationOptions options;
   options.global = GlobalMethod::Lum;
   const RegistrationReport report = register_scans(scans, options);
   EXPECT_LT(report.scans[1].residual_after, 0.0002);
+}
+
+TEST_F(TwoScans, PclIcpAlsoRecoversPerturbedPose) {
+  std::vector<Scan> scans;
+  const Pose conf = perturbed(scans);
+  RegistrationOptions options;
+  options.icp_method = IcpMethod::Pcl;
+  const RegistrationReport report = register_scans(scans, options);
+  EXPECT_LT(report.scans[1].residual_after, 0.0002);
+  EXPECT_GT(report.scans[1].overlap_after, 0.8);
+  EXPECT_LT(largest_offset(scans[1], scans[1].pose, conf), 0.0005);
 }
 
 }  // namespace

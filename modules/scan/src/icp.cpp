@@ -21,6 +21,8 @@ double largest_motion(const Pose& step, const std::vector<Match>& matches) {
 IcpOutcome align_scan(const ScanGeometry& scans, std::size_t source,
                       const std::vector<std::size_t>& samples,
                       const std::vector<std::size_t>& targets, const IcpSettings& settings) {
+  if (settings.method == IcpMethod::Pcl)
+    return align_scan_pcl(scans, source, samples, targets, settings);
   std::vector<Pose> poses = scans.poses;  // private copy: only `source` moves
   const ScanGeometry moving{scans.surfaces, poses};
   IcpOutcome out;

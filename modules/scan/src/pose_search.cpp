@@ -63,6 +63,7 @@ bool verify(const Workspace& w, std::size_t source, std::size_t target, const Po
   icp.start_distance = std::max(o.icp_start_gate * w.spacing, icp.end_distance);
   icp.max_iterations = o.icp_iterations;
   icp.min_motion = 0.01 * w.spacing;
+  icp.method = o.icp_method;
   poses[source] = align_scan({w.surfaces, poses}, source, w.samples[source], {target}, icp).pose;
   const ScanGeometry at{w.surfaces, poses};
   const MatchRule rule{icp.end_distance, 0.5};

@@ -57,6 +57,7 @@ void set_distances(Workspace& w, const RegistrationOptions& o, double spacing) {
   w.icp.max_iterations = o.icp_iterations;
   w.icp.min_motion = 0.01 * spacing;  // a hundredth of the spacing: settled
   w.icp.min_normal_cos = o.min_normal_cos;
+  w.icp.method = o.icp_method;
 }
 
 void measure(const Workspace& w, std::vector<ScanAlignment>& out, bool before) {

@@ -124,6 +124,8 @@ class PowerCrust : public pcl::SurfaceReconstruction<PointInT> {
   void getPoles(pcl::PointCloud<pcl::PointXYZI>& poles,
                 std::vector<PoleLabel>* labels = nullptr) const;
   const Result* getResult() const { return result_.get(); }
+  // The same result, kept alive after this object is gone.
+  std::shared_ptr<const Result> getSharedResult() const { return result_; }
   // Why the last reconstruction failed, empty after a success.
   const std::string& getLastError() const { return last_error_; }
 

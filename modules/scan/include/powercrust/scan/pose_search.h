@@ -12,6 +12,7 @@
 
 #include "powercrust/scan/coarse_alignment.h"
 #include "powercrust/scan/pose_graph.h"
+#include "powercrust/scan/icp.h"
 #include "powercrust/scan/scan.h"
 #include "powercrust/scan/stage.h"
 
@@ -31,6 +32,7 @@ struct PoseSearchOptions {
   double icp_start_gate = 16;  // ICP's first match distance, x spacing
   int icp_iterations = 40;
   std::size_t icp_samples = 2000;
+  IcpMethod icp_method = IcpMethod::Own;  // see icp.h
   // Turntable sequence (scans in turn order, one step of this many degrees
   // apart): only neighbouring scans are paired, and a coarse match counts
   // only if it turns by the step (within step_tolerance degrees); the best

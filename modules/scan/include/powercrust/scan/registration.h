@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "powercrust/scan/icp.h"
 #include "powercrust/scan/scan.h"
 #include "powercrust/scan/scan_surface.h"
 #include "powercrust/scan/stage.h"
@@ -44,6 +45,7 @@ struct RegistrationOptions {
   int global_rounds = 3;
   int lum_iterations = 5;  // LUM solves per round
   int normal_neighbours = 16;
+  IcpMethod icp_method = IcpMethod::Own;  // see icp.h
 };
 
 struct ScanAlignment {

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "crust_step.h"
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include "pcl/surface/power_crust.h"
+#include "powercrust/error.h"
+
+namespace scan2solid::app {
+
+CrustOutput crust_of_merged_scans(const std::vector<powercrust::Point>& merged,
+                                  const powercrust::Options& options,
+                                  const powercrust::ProgressCallback& progress) {
+  // A PCL cloud holds floats. The scans' coordinates (metres or millimetres,
+  // a few hundred samples across) keep 7 significant digits there, far finer
+  // than the sample spacing; the crust itself is computed in doubles with
+  // exact predicates, so the rounding cannot make it invalid.
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  cloud->reserve(merged.size());
+  for (const powercrust::Point& p : merged)
+    cloud->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
+  pcl::PowerCrust<pcl::PointXYZ> crust;
+  crust.setOptions(options);
+  crust.setProgressCallback(progress);
+  crust.setInputCloud(cloud);
+  CrustOutput out;
+  if (!crust.reconstruct(out.solid)) {
+    if (crust.getLastError() == powercrust::Cancelled().what()) throw powercrust::Cancelled();
+    throw powercrust::Error(crust.getLastError());
+  }
+  out.result = crust.getSharedResult();
+  return out;
+}
+
+}  // namespace scan2solid::app

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// registration_compare: the scan module's two point-to-plane ICP codes
+// (IcpMethod::Own, icp.cpp, and IcpMethod::Pcl, PCL's
+// IterativeClosestPointWithNormals with its rejectors, pcl_icp.cpp) side by
+// side, in one run, on the same filtered scans from a Stanford .conf.
+// Per method: the registration's time (trees, overlaps, pairwise ICP,
+// global rounds, residuals) and the median point-to-plane residual per
+// scan after it; then how far apart the two results put each scan.
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "powercrust/error.h"
+#include "powercrust/scan/conf_file.h"
+#include "powercrust/scan/outlier_filter.h"
+#include "powercrust/scan/pose_difference.h"
+#include "powercrust/scan/registration.h"
+#include "powercrust/scan/scan.h"
+
+namespace {
+
+namespace ps = powercrust::scan;
+
+struct Outcome {
+  double seconds = 0;
+  std::vector<double> residuals;  // per scan, after
+  std::vector<ps::Pose> poses;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+double registration_seconds(const ps::RegistrationReport& r) {
+  double total = 0;
+  for (double s : r.stage_seconds) total += s;
+  return total;
+}
+
+Outcome run(std::vector<ps::Scan> scans, ps::IcpMethod method) {
+  ps::RegistrationOptions options;
+  options.icp_method = method;
+  const ps::RegistrationReport r = ps::register_scans(scans, options);
+  Outcome out;
+  out.seconds = registration_seconds(r);
+  for (const auto& a : r.scans) out.residuals.push_back(a.residual_after / r.spacing);
+  for (const auto& s : scans) out.poses.push_back(s.pose);
+  return out;
+}
+
+std::vector<ps::Scan> filtered_scans(const std::string& conf) {
+  std::vector<ps::Scan> scans = ps::load_conf_scans(ps::read_conf_file(conf), ps::read_scan_points);
+  for (ps::Scan& s : scans) s.points = ps::remove_outliers(s.points, {});
+  return scans;
+}
+
+void compare(const std::string& conf, int repeat) {
+  const std::vector<ps::Scan> scans = filtered_scans(conf);
+  std::vector<Outcome> own, pcl;
+  for (int r = 0; r < repeat; ++r) {  // alternate, so load drifts hit both
+    own.push_back(run(scans, ps::IcpMethod::Own));
+    pcl.push_back(run(scans, ps::IcpMethod::Pcl));
+  }
+  const auto best = [](const std::vector<Outcome>& v) {
+    return *std::min_element(v.begin(), v.end(), [](const Outcome& a, const Outcome& b) {
+      return a.seconds < b.seconds;
+    });
+  };
+  const Outcome a = best(own), b = best(pcl);
+  std::printf("%s: %zu scans, best of %d\n", conf.c_str(), scans.size(), repeat);
+  std::printf("  %-4s %8s %16s %16s\n", "icp", "seconds", "median residual", "worst scan");
+  for (const auto& [name, o] : {std::pair{"own", a}, std::pair{"pcl", b}}) {
+    const double worst = *std::max_element(o.residuals.begin(), o.residuals.end());
+    std::printf("  %-4s %8.2f %12.4f sp %12.4f sp\n", name, o.seconds, median(o.residuals), worst);
+  }
+  std::printf("  pcl / own: time %.2f, median residual %.3f\n", b.seconds / a.seconds,
+              median(b.residuals) / median(a.residuals));
+  double turn = 0, offset = 0;
+  for (std::size_t s = 0; s < scans.size(); ++s) {
+    turn = std::max(turn, ps::rotation_degrees(a.poses[s], b.poses[s]));
+    offset = std::max(offset, ps::largest_offset(a.poses[s], b.poses[s], scans[s].points));
+  }
+  std::printf("  the two results differ by at most %.4f degrees, %.4g units\n", turn, offset);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"registration_compare: the own and PCL's point-to-plane ICP, side by side"};
+  std::vector<std::string> confs{"datasets/stanford_bunny/data/bun.conf"};
+  int repeat = 2;
+  cli.add_option("CONF", confs, "Stanford .conf files")->capture_default_str();
+  cli.add_option("--repeat", repeat, "Runs per method (the fastest counts)")
+      ->check(CLI::Range(1, 20))
+      ->capture_default_str();
+  CLI11_PARSE(cli, argc, argv);
+  try {
+    for (const std::string& conf : confs) compare(conf, repeat);
+  } catch (const powercrust::Error& e) {
+    std::fprintf(stderr, "registration_compare: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
