@@ -114,34 +114,49 @@ double radius_about(const Cloud& cloud) {
   return std::max(r, 1e-12);
 }
 
+// The source's samples and its neighbours' samples, faced, about the
+// samples' centroid.
+struct IcpClouds {
+  Cloud::Ptr moving{new Cloud}, fixed{new Cloud};
+  Point origin = Point::Zero();
+};
+
+IcpClouds icp_clouds(const ScanGeometry& scans, std::size_t source,
+                     const std::vector<std::size_t>& samples,
+                     const std::vector<std::size_t>& targets, double first_gate) {
+  std::vector<std::size_t> involved = targets;
+  involved.push_back(source);
+  const Point middle = middle_of(scans, involved);
+  IcpClouds c;
+  Eigen::AlignedBox3d near;
+  for (std::size_t i : samples) {
+    const Point p = scans.poses[source] * scans.surfaces[source].point(i);
+    c.origin += p;
+    near.extend(p);
+  }
+  c.origin /= double(std::max<std::size_t>(samples.size(), 1));
+  // No target sample beyond the first gate of the source can ever match:
+  // leaving them out keeps PCL's k-d tree of the targets small.
+  const Point margin = Point::Constant(first_gate);
+  near = Eigen::AlignedBox3d(near.min() - margin, near.max() + margin);
+  const Eigen::AlignedBox3d everywhere(Point::Constant(-HUGE_VAL), Point::Constant(HUGE_VAL));
+  append(*c.moving, scans, source, facing(scans.surfaces[source], scans.poses[source], middle),
+         c.origin, &samples, everywhere);
+  for (std::size_t t : targets)
+    append(*c.fixed, scans, t, facing(scans.surfaces[t], scans.poses[t], middle), c.origin,
+           nullptr, near);
+  return c;
+}
+
 }  // namespace
 
 IcpOutcome align_scan_pcl(const ScanGeometry& scans, std::size_t source,
                           const std::vector<std::size_t>& samples,
                           const std::vector<std::size_t>& targets, const IcpSettings& settings) {
-  std::vector<std::size_t> involved = targets;
-  involved.push_back(source);
-  const Point middle = middle_of(scans, involved);
-  Point origin = Point::Zero();
-  Eigen::AlignedBox3d near;
-  for (std::size_t i : samples) {
-    const Point p = scans.poses[source] * scans.surfaces[source].point(i);
-    origin += p;
-    near.extend(p);
-  }
-  origin /= double(std::max<std::size_t>(samples.size(), 1));
-  // No target sample beyond the first gate of the source can ever match:
-  // leaving them out keeps PCL's k-d tree of the targets small.
-  const Point margin = Point::Constant(settings.start_distance);
-  const Eigen::AlignedBox3d everywhere(Point::Constant(-HUGE_VAL), Point::Constant(HUGE_VAL));
-  near = Eigen::AlignedBox3d(near.min() - margin, near.max() + margin);
-
-  Cloud::Ptr moving(new Cloud), fixed(new Cloud);
-  append(*moving, scans, source, facing(scans.surfaces[source], scans.poses[source], middle),
-         origin, &samples, everywhere);
-  for (std::size_t t : targets)
-    append(*fixed, scans, t, facing(scans.surfaces[t], scans.poses[t], middle), origin, nullptr,
-           near);
+  const IcpClouds clouds = icp_clouds(scans, source, samples, targets, settings.start_distance);
+  const Cloud::Ptr& moving = clouds.moving;
+  const Cloud::Ptr& fixed = clouds.fixed;
+  const Point& origin = clouds.origin;
   IcpOutcome out;
   out.pose = scans.poses[source];
   if (moving->size() < 6 || fixed->size() < 6) return out;
