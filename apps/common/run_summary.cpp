@@ -100,4 +100,13 @@ void print_summary(const Result& r, const Options& o, const SurfaceTopology& t, 
                t.genus(), t.components);
 }
 
+int solid_exit_code(const char* app, const SurfaceTopology& topology, const Statistics& stats) {
+  const std::size_t crossings = stats.crust_self_intersections_left;
+  if (crossings > 0)
+    std::fprintf(stderr,
+                 "%s: the crust keeps %zu crossing or touching triangle pairs: not a valid solid\n",
+                 app, crossings);
+  return topology.closed_oriented_manifold() && crossings == 0 ? 0 : 2;
+}
+
 }  // namespace powercrust::app

@@ -27,4 +27,10 @@ std::vector<std::string> handle_site_lines(const std::vector<HandleSite>& sites,
 void print_summary(const Result& result, const Options& options, const SurfaceTopology& topology,
                    std::FILE* out);
 
+// 0 when the crust bounds a valid solid: closed, oriented, 2-manifold and
+// with no crossing or touching triangle pairs left by the repair; else 2,
+// after a line on stderr naming the crossings (printed even when quiet:
+// the file written is then not what the app promises).
+int solid_exit_code(const char* app, const SurfaceTopology& topology, const Statistics& stats);
+
 }  // namespace powercrust::app

@@ -78,7 +78,7 @@ int run(const Arguments& a) {
 
   const auto topology = powercrust::check_surface(result.crust.faces, result.crust.vertices.size());
   if (!a.quiet) powercrust::app::print_summary(result, a.options, topology, stderr);
-  return topology.closed_oriented_manifold() ? 0 : 2;
+  return powercrust::app::solid_exit_code("powercrust", topology, result.stats);
 }
 
 }  // namespace

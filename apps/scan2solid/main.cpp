@@ -113,7 +113,7 @@ int run(Arguments& a) {
 
   scan2solid::app::write_outputs(plan, result, crust.solid, summary, start);
   if (!a.quiet) scan2solid::print_summary(summary, stderr);
-  return summary.crust.topology.closed_oriented_manifold() ? 0 : 2;
+  return powercrust::app::solid_exit_code("scan2solid", summary.crust.topology, result.stats);
 }
 
 }  // namespace

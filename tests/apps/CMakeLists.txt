@@ -2,7 +2,7 @@
 
 # apps/common pieces that can be tested without a process.
 if(TARGET powercrust_app_common)
-  powercrust_add_test(app_common_tests memory_limit_test.cpp)
+  powercrust_add_test(app_common_tests memory_limit_test.cpp solid_exit_code_test.cpp)
   target_link_libraries(app_common_tests PRIVATE powercrust_app_common)
 endif()
 if(TARGET powercrust)
