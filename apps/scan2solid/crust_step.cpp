@@ -14,8 +14,9 @@ CrustOutput crust_of_merged_scans(const std::vector<powercrust::Point>& merged,
                                   const powercrust::ProgressCallback& progress) {
   // A PCL cloud holds floats. The scans' coordinates (metres or millimetres,
   // a few hundred samples across) keep 7 significant digits there, far finer
-  // than the sample spacing; the crust itself is computed in doubles with
-  // exact predicates, so the rounding cannot make it invalid.
+  // than the sample spacing; the crust is computed from those in doubles with
+  // exact predicates, so the rounding only makes a slightly different input
+  // (measured: bunny and Happy Buddha valid solids either way).
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   cloud->reserve(merged.size());
   for (const powercrust::Point& p : merged)

@@ -25,13 +25,17 @@ class Icp : public pcl::IterativeClosestPointWithNormals<pcl::PointNormal, pcl::
   std::size_t matches() const { return correspondences_->size(); }
 };
 
+// About 5000 of a scan's samples are enough for its line of sight and for
+// the middle of the scans.
+std::size_t thin_step(std::size_t size) { return std::max<std::size_t>(1, size / 5000); }
+
 // PCL's normal rejector compares signed normals, the scans' PCA normals have
 // no sign. A range scan sees each of its samples from one side, so its
 // normals cluster about the line of sight: the dominant axis of their
 // scatter. Facing every normal along it orients the scan consistently.
 Eigen::Vector3d sight_axis(const ScanSurface& s) {
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
-  const std::size_t step = std::max<std::size_t>(1, s.size() / 5000);
+  const std::size_t step = thin_step(s.size());
   for (std::size_t i = 0; i < s.size(); i += step) scatter += s.normal(i) * s.normal(i).transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
   return solver.eigenvectors().col(2);  // eigenvalues ascend
@@ -48,10 +52,11 @@ Eigen::Vector3d faced(const ScanSurface& s, const Facing& f, std::size_t i) {
 }
 
 // Whether the line of sight's two ends is the outside: most normals of a
-// scan point away from the middle of the object, whatever its shape.
+// scan point away from the middle of the object (a majority, not every
+// one: a scan into a deep concavity could be outvoted).
 Facing facing(const ScanSurface& s, const Pose& pose, const Point& middle) {
   Facing f{sight_axis(s)};
-  const std::size_t step = std::max<std::size_t>(1, s.size() / 5000);
+  const std::size_t step = thin_step(s.size());
   long votes = 0;
   for (std::size_t i = 0; i < s.size(); i += step)
     votes += (pose.linear() * faced(s, f, i)).dot(pose * s.point(i) - middle) >= 0 ? 1 : -1;
@@ -64,7 +69,7 @@ Point middle_of(const ScanGeometry& scans, const std::vector<std::size_t>& invol
   double count = 0;
   for (std::size_t s : involved) {
     const ScanSurface& surface = scans.surfaces[s];
-    const std::size_t step = std::max<std::size_t>(1, surface.size() / 5000);
+    const std::size_t step = thin_step(surface.size());
     for (std::size_t i = 0; i < surface.size(); i += step, ++count)
       sum += scans.poses[s] * surface.point(i);
   }
