@@ -292,34 +292,53 @@ struct PassEffort {
 constexpr double kCapCosine = -0.9962;
 constexpr double kNeedleRatio = 100;
 
-void reshape_slivers(Mesh& mesh, std::vector<Face>& faces) {
-  PMP::experimental::remove_almost_degenerate_faces(region_around(mesh, faces, 1), mesh, kCapCosine,
-                                                    kNeedleRatio, 0.0);
+void drop_removed(const Mesh& mesh, std::vector<Face>& faces) {
   faces.erase(std::remove_if(faces.begin(), faces.end(), [&](Face f) { return mesh.is_removed(f); }),
               faces.end());
 }
 
+void reshape_slivers(Mesh& mesh, std::vector<Face>& faces) {
+  PMP::experimental::remove_almost_degenerate_faces(region_around(mesh, faces, 1), mesh, kCapCosine,
+                                                    kNeedleRatio, 0.0);
+  drop_removed(mesh, faces);
+}
+
 // Edges shorter than `limit` on the faces and a ring around them, shortest
 // first, each to its midpoint where that keeps the surface a manifold
-// (CGAL's link condition). Sheets tangled within a few float steps (Berger
-// dc: seven corners within 1.5e-7 of the diagonal, two edges 2e-8 apart)
-// can neither be welded as one nor pushed apart; edge by edge they merge.
+// (CGAL's link condition); at most kMostCollapses a pass. Sheets tangled
+// within a few float steps (Berger dc: seven corners within 1.5e-7 of the
+// diagonal, two edges 2e-8 apart) can neither be welded as one nor pushed
+// apart; edge by edge they merge. Each collapse moves two corners, and
+// with no cap the folds they make cost more than the pass repairs (a noisy
+// sphere: 2 pairs left where 64 a pass leave none).
+constexpr int kMostCollapses = 64;
+
+double length_of(const Mesh& mesh, Mesh::Edge_index e) {
+  const Halfedge h = mesh.halfedge(e);
+  return std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(h)), mesh.point(mesh.target(h))));
+}
+
 void collapse_tiny_edges(Mesh& mesh, std::vector<Face>& faces, double limit) {
-  for (int collapses = 0; collapses < 64; ++collapses) {
-    std::pair<double, Mesh::Edge_index> shortest{limit, Mesh::Edge_index()};
+  int collapses = 0;
+  for (bool collapsed = true; collapsed;) {
+    collapsed = false;
+    std::vector<std::pair<double, Mesh::Edge_index>> tiny;
     for (Face f : region_around(mesh, faces, 1))
-      for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
-        const double length =
-            std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(h)), mesh.point(mesh.target(h))));
-        if (length < shortest.first && CGAL::Euler::does_satisfy_link_condition(mesh.edge(h), mesh))
-          shortest = {length, mesh.edge(h)};
-      }
-    if (shortest.second == Mesh::Edge_index()) return;
-    const Halfedge h = mesh.halfedge(shortest.second);
-    const P3 middle = CGAL::midpoint(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)));
-    mesh.point(CGAL::Euler::collapse_edge(shortest.second, mesh)) = middle;
-    faces.erase(std::remove_if(faces.begin(), faces.end(), [&](Face f) { return mesh.is_removed(f); }),
-                faces.end());
+      for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+        if (const double length = length_of(mesh, mesh.edge(h)); length < limit)
+          tiny.emplace_back(length, mesh.edge(h));
+    std::sort(tiny.begin(), tiny.end());
+    tiny.erase(std::unique(tiny.begin(), tiny.end()), tiny.end());
+    for (std::size_t k = 0; k < tiny.size() && collapses < kMostCollapses; ++k) {
+      const Mesh::Edge_index e = tiny[k].second;
+      if (mesh.is_removed(e) || length_of(mesh, e) >= limit || !CGAL::Euler::does_satisfy_link_condition(e, mesh))
+        continue;
+      const Halfedge h = mesh.halfedge(e);
+      const P3 middle = CGAL::midpoint(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)));
+      mesh.point(CGAL::Euler::collapse_edge(e, mesh)) = middle;
+      collapsed = ++collapses < kMostCollapses;
+    }
+    drop_removed(mesh, faces);
   }
 }
 
@@ -383,24 +402,36 @@ bool drop_bubbles(Mesh& mesh, std::size_t keep, bool may_part) {
 }
 
 // How hard the passes try, in turn: in a region, one growth step keeping
-// the genus; on the whole surface, after that, three steps that may cut a
-// handle through the crossing (Berger daratech: 91 pairs left otherwise),
-// then three that keep it. Three steps that keep the genus took 15-31 s a
-// pass where one that may cut cleared all in 0.6 s (two bunny scans placed
-// by the pose search): cutting comes first. Then, in a region too, one
+// the genus after the tiny edges around the pairs are collapsed (where a
+// few dozen power vertices fall within float steps of one point, the
+// clusters the weld had to leave are merged edge by edge first, or CGAL
+// fills the knot with faces as long as the polygons around it: the Happy
+// Buddha registered without its .conf kept 280 pairs, 4 with the collapse
+// as a later pass, 0 with it first); on the whole surface, after that,
+// three steps that may cut a handle through the crossing (Berger
+// daratech: 91 pairs left otherwise), then three that keep it. Three
+// steps that keep the genus took 15-31 s a pass where one that may cut
+// cleared all in 0.6 s (two bunny scans placed by the pose search):
+// cutting comes first. Then, in a region too, one
 // step after reshaping the slivers around the pairs. Last, three that may
 // leave the surface in more closed pieces: where the labeling joined two
 // solids by thin bridges (two plates 0.04 apart at 20k samples, 10:1
 // density), the cut parts them again, and a valid solid of two pieces is
 // better than one that crosses itself. When the whole surface takes over
 // from a region that helped, the one-step passes are done already.
+// CGAL's pass first was the order before (the Buddha without its .conf:
+// 4 pairs left that way); it stays as the fallback: a repair that leaves
+// pairs runs again from the crust as found, CGAL first, and the better of
+// the two is kept.
 enum class Scope { kRegion, kWholeSurface, kWholeSurfaceAfterRegion, kTangles };
+enum class TinyEdges { kCollapsedFirst, kLeftToCgal };
 
-std::vector<PassEffort> efforts_for(Scope scope) {
+std::vector<PassEffort> efforts_for(Scope scope, TinyEdges tiny) {
+  const bool collapse = tiny == TinyEdges::kCollapsedFirst;
   switch (scope) {
-    case Scope::kRegion: return {{1, true}, {1, true, false, true}};
+    case Scope::kRegion: return {{1, true, false, false, collapse}, {1, true, false, true}};
     case Scope::kWholeSurface:
-      return {{1, true}, {3, false}, {3, true}, {1, true, false, true}, {3, false, true}};
+      return {{1, true, false, false, collapse}, {3, false}, {3, true}, {1, true, false, true}, {3, false, true}};
     case Scope::kWholeSurfaceAfterRegion:
       return {{3, false}, {3, true}, {1, true, false, true}, {3, false, true}};
     case Scope::kTangles: return {{1, true, false, false, true}};
@@ -414,8 +445,8 @@ std::vector<PassEffort> efforts_for(Scope scope) {
 // met is undone, and the next one tries harder (efforts_for), the first
 // pass too. Two undone passes of the last kind end the repair.
 EmbeddingCounts repair(Mesh& mesh, const std::vector<Face>& bad_faces, std::size_t pairs_found,
-                       const Written& as_written, Scope scope) {
-  const std::vector<PassEffort> efforts = efforts_for(scope);
+                       const Written& as_written, Scope scope, TinyEdges tiny) {
+  const std::vector<PassEffort> efforts = efforts_for(scope, tiny);
   const bool region = scope == Scope::kRegion || scope == Scope::kTangles;
   const std::size_t components_before = region ? 0 : components(mesh);
   // A pass helped if it left fewer pairs and, if it may cut, cut off no
@@ -720,7 +751,8 @@ PairsLeft separate_near_sheets(Crust& crust, const Written& as_written, double c
 // CGAL's repair on a part of the crust, as a triangle mesh; false if the
 // mesh could not be built or the repair reached the part's border.
 bool repair_part(const CrustRegion& region, const std::vector<std::int64_t>& bad_polygons, Scope scope,
-                 std::size_t pairs_found, const Written& as_written, Crust& worked, EmbeddingCounts& counts) {
+                 TinyEdges tiny, std::size_t pairs_found, const Written& as_written, Crust& worked,
+                 EmbeddingCounts& counts) {
   const Crust& part = region.part;
   Mesh mesh;
   PolygonMap polygon_of = mesh.add_property_map<Face, std::int64_t>("f:polygon", -1).first;
@@ -729,7 +761,7 @@ bool repair_part(const CrustRegion& region, const std::vector<std::int64_t>& bad
   std::vector<Face> bad_faces;
   for (std::int64_t p : bad_polygons)
     for (std::uint32_t t = fans.first[p]; t < fans.first[p + 1]; ++t) bad_faces.push_back(fans.face[t]);
-  counts = repair(mesh, bad_faces, pairs_found, as_written, scope);
+  counts = repair(mesh, bad_faces, pairs_found, as_written, scope, tiny);
   polygon_of = mesh.property_map<Face, std::int64_t>("f:polygon").first;  // the mesh may be a copy
   worked = crust_from_mesh(part, mesh, polygon_of, fans, as_written, counts);
   std::vector<Point> written(part.vertices.size());
@@ -741,7 +773,7 @@ bool repair_part(const CrustRegion& region, const std::vector<std::int64_t>& bad
 // back into the crust; false, and the crust as it was, if the repair
 // could not run or reached the region's border.
 bool repair_around(Crust& crust, const std::vector<std::int64_t>& bad_polygons, int rings, Scope scope,
-                   std::size_t pairs_found, const Written& as_written, EmbeddingCounts& counts) {
+                   TinyEdges tiny, std::size_t pairs_found, const Written& as_written, EmbeddingCounts& counts) {
   const CrustRegion region = cut_region(crust, bad_polygons, rings);
   std::vector<std::int64_t> part_polygon(crust.faces.size(), -1), bad_in_part;
   for (std::size_t f = 0, n = 0; f < crust.faces.size(); ++f)
@@ -749,7 +781,7 @@ bool repair_around(Crust& crust, const std::vector<std::int64_t>& bad_polygons, 
   for (std::int64_t p : bad_polygons) bad_in_part.push_back(part_polygon[p]);
   Crust worked;
   EmbeddingCounts part_counts;
-  if (!repair_part(region, bad_in_part, scope, pairs_found, as_written, worked, part_counts)) return false;
+  if (!repair_part(region, bad_in_part, scope, tiny, pairs_found, as_written, worked, part_counts)) return false;
   crust = put_back(crust, region, worked);
   counts = part_counts;
   return true;
@@ -762,12 +794,13 @@ bool repair_around(Crust& crust, const std::vector<std::int64_t>& bad_polygons, 
 // (in a part, a handle through the border is none, and CGAL's cuts go
 // wrong: Berger daratech keeps 91 pairs). The crust as written on return.
 EmbeddingCounts repair_crossings(Crust& crust, const std::vector<std::int64_t>& bad_polygons,
-                                 std::size_t pairs_found, const Written& as_written, double clearance) {
+                                 std::size_t pairs_found, const Written& as_written, double clearance,
+                                 TinyEdges tiny) {
   constexpr int kAll = std::numeric_limits<int>::max();
   const std::size_t polygons_before = crust.faces.size();
   EmbeddingCounts counts{pairs_found, pairs_found, 0};
-  if (!repair_around(crust, bad_polygons, 16, Scope::kRegion, pairs_found, as_written, counts)) {
-    repair_around(crust, bad_polygons, kAll, Scope::kWholeSurface, pairs_found, as_written, counts);
+  if (!repair_around(crust, bad_polygons, 16, Scope::kRegion, tiny, pairs_found, as_written, counts)) {
+    repair_around(crust, bad_polygons, kAll, Scope::kWholeSurface, tiny, pairs_found, as_written, counts);
     counts.polygons_as_before = polygons_before - counts.faces_retriangulated;
   } else if (counts.pairs_left > 0 && counts.pairs_left < pairs_found) {
     // Pairs left after passes that helped (passes that all failed would
@@ -777,7 +810,8 @@ EmbeddingCounts repair_crossings(Crust& crust, const std::vector<std::int64_t>& 
     EmbeddingCounts rest;
     counts.pairs_left = left.meeting.size();
     if (!left.meeting.empty() && repair_around(crust, polygons_not_embedded(left), kAll,
-                                               Scope::kWholeSurfaceAfterRegion, left.meeting.size(), as_written, rest))
+                                               Scope::kWholeSurfaceAfterRegion, tiny, left.meeting.size(),
+                                               as_written, rest))
       counts.pairs_left = rest.pairs_left, counts.faces_retriangulated += rest.faces_retriangulated;
     counts.polygons_as_before = 0;
   } else {
@@ -787,20 +821,11 @@ EmbeddingCounts repair_crossings(Crust& crust, const std::vector<std::int64_t>& 
   return counts;
 }
 
-}  // namespace
-
-EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progress) {
-  rotate_to_fan_corners(crust);
-  const Written as_written(crust.vertices);
-  const double clearance = clearance_of(crust.vertices);
-  Contacts contacts = contacts_as_written(crust, as_written, clearance);
+// The repair of the contacts found (the crust as written on return).
+EmbeddingCounts embed(Crust& crust, Contacts contacts, const Written& as_written, double clearance,
+                      TinyEdges tiny) {
   const std::size_t pairs_found = contacts.meeting.size(), near_found = contacts.near.size();
   EmbeddingCounts counts{pairs_found, pairs_found, 0};
-  if (pairs_found == 0 && near_found == 0) {  // the polygons stand as they are, as written
-    for (Point& v : crust.vertices) v = as_written(v);
-    return counts;
-  }
-  if (progress) progress(Phase::Crust, 0.995);
   // Crossings on more than 1 polygon in 50 are no local defect: CGAL's
   // regions would grow over the whole crust. It is reported as it is.
   // Pushing near sheets apart can leave crossings CGAL's repair clears
@@ -813,7 +838,7 @@ EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progre
     const std::vector<std::int64_t> bad_polygons = polygons_not_embedded(contacts);
     if (!bad_polygons.empty() && bad_polygons.size() * 50 <= crust.faces.size()) {
       const EmbeddingCounts repaired =
-          repair_crossings(crust, bad_polygons, contacts.meeting.size(), as_written, clearance);
+          repair_crossings(crust, bad_polygons, contacts.meeting.size(), as_written, clearance, tiny);
       counts.faces_retriangulated += repaired.faces_retriangulated;
       // A repair that left no pair and followed no near pair leaves contacts,
       // if any, only among the polygons it made (written last).
@@ -832,7 +857,7 @@ EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progre
     if (only_near) {
       untangled = true;
       EmbeddingCounts merged;
-      if (repair_around(crust, polygons_of(contacts.written, contacts.near), 2, Scope::kTangles,
+      if (repair_around(crust, polygons_of(contacts.written, contacts.near), 2, Scope::kTangles, tiny,
                         contacts.near.size(), as_written, merged))
         counts.faces_retriangulated += merged.faces_retriangulated;
       contacts = contacts_as_written(crust, as_written, clearance);
@@ -841,6 +866,28 @@ EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progre
   counts.pairs_found += near_found;
   counts.pairs_left = left.meeting + left.near;
   return counts;
+}
+
+}  // namespace
+
+EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progress) {
+  rotate_to_fan_corners(crust);
+  const Written as_written(crust.vertices);
+  const double clearance = clearance_of(crust.vertices);
+  Contacts contacts = contacts_as_written(crust, as_written, clearance);
+  if (contacts.meeting.empty() && contacts.near.empty()) {  // the polygons stand as they are, as written
+    for (Point& v : crust.vertices) v = as_written(v);
+    return {};
+  }
+  if (progress) progress(Phase::Crust, 0.995);
+  Crust second = crust;
+  const Contacts found = contacts;
+  const EmbeddingCounts first = embed(crust, std::move(contacts), as_written, clearance, TinyEdges::kCollapsedFirst);
+  if (first.pairs_left == 0) return first;
+  const EmbeddingCounts other = embed(second, found, as_written, clearance, TinyEdges::kLeftToCgal);
+  if (other.pairs_left >= first.pairs_left) return first;
+  crust = std::move(second);
+  return other;
 }
 
 }  // namespace powercrust::internal

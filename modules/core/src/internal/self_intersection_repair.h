@@ -21,7 +21,8 @@ struct EmbeddingCounts {
 // Wherever two of those triangles cross or touch other than along their
 // shared edges and vertices (or one has no area), CGAL's local repair
 // (Polygon Mesh Processing's remove_self_intersections) replaces the faces
-// around the spot; the polygons it touched come back as triangles. Sheets
+// around the spot, after the edges of a few float steps there are
+// collapsed; the polygons it touched come back as triangles. Sheets
 // nearer than a tolerance without touching are then pushed apart.
 EmbeddingCounts make_crust_embedded(Crust& crust, const ProgressCallback& progress);
 
