@@ -40,7 +40,7 @@ std::size_t near_pairs(const Crust& crust, double of_diagonal) {
   return near.size();
 }
 
-TEST(SelfIntersectionRepair, NoisySphereLosesMostCrossingsAndKeepsItsTopology) {
+TEST(SelfIntersectionRepair, NoisySphereLosesAllCrossingsAndKeepsItsTopology) {
   const std::vector<Point> pts = noisy_sphere(0.01, 4321);
   Options raw;
   raw.repair_self_intersections = false;
@@ -59,10 +59,10 @@ TEST(SelfIntersectionRepair, NoisySphereLosesMostCrossingsAndKeepsItsTopology) {
   const SelfIntersectionCount si = self_intersections(r.crust);
   EXPECT_EQ(si.pairs + si.degenerate + near_pairs(r.crust, 2e-9), r.stats.crust_self_intersections_left);
   EXPECT_EQ(si.not_added, 0u);
-  // Not yet 0 here (CGAL's repair gives up on some): it must clear at
-  // least three quarters of the pairs found.
+  // All of them cleared (the last 4 were near pairs across a fold CGAL's
+  // fill made, until folds were flipped).
   EXPECT_GT(r.stats.crust_self_intersections_found, 0u);
-  EXPECT_LT(4 * r.stats.crust_self_intersections_left, r.stats.crust_self_intersections_found)
+  EXPECT_EQ(r.stats.crust_self_intersections_left, 0u)
       << r.stats.crust_self_intersections_left << " of " << r.stats.crust_self_intersections_found
       << " left";
   // The repair is local: it keeps the topology and nearly every polygon.

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
@@ -282,6 +283,7 @@ struct PassEffort {
   bool may_part = false;        // may leave the surface in more closed pieces
   bool reshape_slivers = false;  // first flips and collapses slivers around the pairs
   bool collapse_tiny = false;    // first collapses edges of a few float steps around them
+  bool unfold = false;           // first flips an edge of faces folded over all their neighbours
 };
 
 // Slivers: an angle over 175 degrees (a cap), or an edge over 100 times
@@ -342,6 +344,46 @@ void collapse_tiny_edges(Mesh& mesh, std::vector<Face>& faces, double limit) {
   }
 }
 
+// A face whose normal is over 150 degrees from each neighbour's is a fold
+// of the surface onto itself (CGAL's fills make them: a noisy sphere kept
+// two parts of one sheet 9e-10 apart across one, and every push opened
+// the fold through its own hinge; collapsing its shortest edge made 7
+// crossings).
+constexpr double kFoldCosine = -0.866;
+
+bool folded(const Mesh& mesh, Face f) {
+  const K::Vector_3 n = PMP::compute_face_normal(f, mesh);
+  for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+    const Face g = mesh.face(mesh.opposite(h));
+    if (g == Mesh::null_face() || n * PMP::compute_face_normal(g, mesh) > kFoldCosine) return false;
+  }
+  return true;
+}
+
+bool edge_exists(const Mesh& mesh, VertexIndex a, VertexIndex b) {
+  for (Halfedge h : CGAL::halfedges_around_target(a, mesh))
+    if (mesh.source(h) == b) return true;
+  return false;
+}
+
+// Flips an edge of each fold in the region (one that no face has yet)
+// where neither new face is a fold.
+void flip_folds(Mesh& mesh, std::vector<Face>& faces) {
+  for (Face f : region_around(mesh, faces, 2)) {
+    if (mesh.is_removed(f) || !folded(mesh, f)) continue;
+    const Halfedge first = mesh.halfedge(f);
+    for (const Halfedge h : {first, mesh.next(first), mesh.prev(first)}) {  // before any flip
+      const Halfedge o = mesh.opposite(h);
+      if (mesh.is_border(o)) continue;
+      const VertexIndex p = mesh.target(mesh.next(h)), q = mesh.target(mesh.next(o));
+      if (p == q || edge_exists(mesh, p, q)) continue;
+      CGAL::Euler::flip_edge(h, mesh);
+      if (!folded(mesh, mesh.face(h)) && !folded(mesh, mesh.face(o))) break;
+      CGAL::Euler::flip_edge(h, mesh);  // back
+    }
+  }
+}
+
 // One pass of CGAL's repair around the faces (after reshaping slivers or
 // collapsing tiny edges there, if the effort says so), then back to float;
 // the pairs left, found among the triangles the pass changed.
@@ -351,6 +393,7 @@ std::vector<std::pair<Face, Face>> repair_pass(Mesh& mesh, const std::vector<Fac
   std::vector<Face> around = faces;
   if (effort.reshape_slivers) reshape_slivers(mesh, around);
   if (effort.collapse_tiny) collapse_tiny_edges(mesh, around, 16 * as_written.step());
+  if (effort.unfold) flip_folds(mesh, around);
   PMP::experimental::remove_self_intersections(
       region_around(mesh, around, rings), mesh,
       CGAL::parameters::preserve_genus(effort.keep_genus).number_of_iterations(effort.growth_steps));
@@ -434,7 +477,7 @@ std::vector<PassEffort> efforts_for(Scope scope, TinyEdges tiny) {
       return {{1, true, false, false, collapse}, {3, false}, {3, true}, {1, true, false, true}, {3, false, true}};
     case Scope::kWholeSurfaceAfterRegion:
       return {{3, false}, {3, true}, {1, true, false, true}, {3, false, true}};
-    case Scope::kTangles: return {{1, true, false, false, true}};
+    case Scope::kTangles: return {{1, true, false, false, true, true}};
   }
   return {};
 }
