@@ -68,6 +68,9 @@ void add_practical_options(CLI::App& cli, Options& o) {
                      "FACTOR x the sample spacing (alone: ",
                      ")")
       ->check(CLI::PositiveNumber);
+  cli.add_flag("!--no-settle-labels", o.settle_labels,
+               "Keep the labels of Fig. 8 as they fall, without letting each pole take the "
+               "label its neighbours' evidence votes for (default: settled)");
   add_optional_value(cli, "--handles", o.handle_factor, kDefaultHandleFactor,
                      "Remove handles of the solid whose thinnest cut is below FACTOR x the "
                      "sample spacing (alone: ",

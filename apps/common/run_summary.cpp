@@ -58,6 +58,8 @@ std::vector<std::string> practical_part_report(const Statistics& s, const Option
   if (o.sharp_corners)
     lines.push_back(line("sharp corners     %zu second poles dropped (labeled as the first)",
                          s.poles_same_side));
+  if (o.settle_labels)
+    lines.push_back(line("settled labels    %zu poles relabeled", s.labels_settled));
   if (o.handle_factor > 0)
     lines.push_back(line("small handles     %zu tunnels filled, %zu bridges cut", s.tunnels_filled,
                          s.bridges_cut));

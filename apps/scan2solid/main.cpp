@@ -77,6 +77,7 @@ scan2solid::CrustSummary crust_summary(const powercrust::Result& result,
   c.samples = result.samples.size();
   c.components_removed = result.stats.components_removed;
   c.voids_filled = result.stats.voids_filled;
+  c.labels_settled = result.stats.labels_settled;
   c.tunnels_filled = result.stats.tunnels_filled;
   c.bridges_cut = result.stats.bridges_cut;
   c.self_intersections_found = result.stats.crust_self_intersections_found;

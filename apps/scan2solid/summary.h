@@ -20,6 +20,7 @@ struct CrustSummary {
   powercrust::SurfaceTopology topology;
   std::vector<std::string> removed;  // what the practical parts removed, a line each
   std::size_t components_removed = 0, voids_filled = 0;  // stray pieces
+  std::size_t labels_settled = 0;                        // label settling
   std::size_t tunnels_filled = 0, bridges_cut = 0;       // small handles
   // Triangle pairs of the crust as written that crossed, touched or came
   // nearer than the clearance, before the repair and after it.

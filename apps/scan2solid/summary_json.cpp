@@ -102,7 +102,8 @@ void write_crust(std::ostream& out, const CrustSummary& c) {
       << ", \"oriented\": " << (t.oriented() ? "true" : "false") << ", \"genus\": " << t.genus()
       << ", \"components\": " << t.components
       << ", \"components_removed\": " << c.components_removed
-      << ", \"voids_filled\": " << c.voids_filled << ", \"tunnels_filled\": " << c.tunnels_filled
+      << ", \"voids_filled\": " << c.voids_filled << ", \"labels_settled\": " << c.labels_settled
+      << ", \"tunnels_filled\": " << c.tunnels_filled
       << ", \"bridges_cut\": " << c.bridges_cut
       << ", \"self_intersections_found\": " << c.self_intersections_found
       << ", \"self_intersections_left\": " << c.self_intersections_left << "},\n";

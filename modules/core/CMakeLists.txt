@@ -8,7 +8,9 @@ powercrust_module_library(core
   src/pole_choice.cpp
   src/pole_thinning.cpp
   src/power_diagram.cpp
+  src/label_evidence.cpp
   src/labeling.cpp
+  src/label_settling.cpp
   src/small_handle_removal.cpp
   src/thin_handle_removal.cpp
   src/cluster_join.cpp

@@ -191,6 +191,9 @@ TEST(pcl_power_crust_parameters, SettersAndGettersRoundTrip) {
   pc.setOffset(-0.05);
   pc.setSimplification(0.1, 0.02);
   pc.setHandleFactor(2);
+  EXPECT_TRUE(pc.getLabelSettling());
+  pc.setLabelSettling(false);
+  EXPECT_FALSE(pc.getLabelSettling() || pc.getOptions().settle_labels);
   pc.setNoiseHandling(0.3);
   EXPECT_EQ(pc.getNoiseLambda(), 0.3);
   EXPECT_GT(pc.getSmoothingNeighbors(), 0u);

@@ -22,9 +22,10 @@ expect_solid bunny.json 0
 # The report's summary row (tests/report opens such pages in a browser).
 grep -q '\["genus","0","genus"\]' out/bunny_report.html || fail "the report does not show genus 0"
 # The 8 handles that single balls make where the scans disagree are what
-# --handles removes: without it the same run must have them.
-"$bin" --quiet --handles=0 -o plain.ply --json plain.json || true
-grep -q '"genus": 0,' plain.json && fail "genus 0 even without --handles: the test above proves nothing"
+# label settling and --handles remove (either alone does, measured): with
+# neither, the same run must have them.
+"$bin" --quiet --handles=0 --no-settle-labels -o plain.ply --json plain.json || true
+grep -q '"genus": 0,' plain.json && fail "genus 0 even without --handles and settling: the test above proves nothing"
 grep -o '"genus": [0-9]*' plain.json
 # --sharp drops poles after the labeling (1,423 here) and one of them joins
 # two sheets; the handles of the new power diagram go too: still genus 0.

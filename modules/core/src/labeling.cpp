@@ -8,42 +8,11 @@
 #include <cmath>
 #include <queue>
 
+#include "internal/label_evidence.h"
 #include "internal/labeling.h"
 
 namespace powercrust::internal {
 namespace {
-
-struct Neighbor {
-  std::int32_t pole;
-  double weight;
-};
-
-// Regular-triangulation neighbours whose polar balls intersect deeply, with
-// the weight -cos(alpha) = (r1^2 + r2^2 - d^2) / (2 r1 r2), as CSR.
-struct DeepNeighbors {
-  std::vector<std::size_t> offsets;
-  std::vector<Neighbor> list;
-};
-
-DeepNeighbors deep_neighbors(const PoleSet& poles, const PowerDiagram& pd, double threshold) {
-  std::vector<std::pair<std::int32_t, Neighbor>> pairs;
-  for (const auto& e : pd.edges) {
-    const double r1 = poles.radii[e.a], r2 = poles.radii[e.b];
-    const double d2 = (poles.centers[e.a] - poles.centers[e.b]).squaredNorm();
-    const double w = std::min(1.0, (r1 * r1 + r2 * r2 - d2) / (2 * r1 * r2));
-    if (!(w > threshold)) continue;
-    pairs.push_back({e.a, {e.b, w}});
-    pairs.push_back({e.b, {e.a, w}});
-  }
-  DeepNeighbors dn;
-  dn.offsets.assign(poles.size() + 1, 0);
-  for (const auto& p : pairs) ++dn.offsets[p.first + 1];
-  for (std::size_t i = 0; i < poles.size(); ++i) dn.offsets[i + 1] += dn.offsets[i];
-  dn.list.resize(pairs.size());
-  std::vector<std::size_t> fill(dn.offsets.begin(), dn.offsets.end() - 1);
-  for (const auto& p : pairs) dn.list[fill[p.first]++] = p.second;
-  return dn;
-}
 
 // A max-queue with lazy deletion: a pole's older entries are skipped by
 // their stamp. Equal priorities pop in pole order, so runs are repeatable.
@@ -79,8 +48,8 @@ class BeliefQueue {
 class Labeler {
  public:
   Labeler(const std::vector<Point>& samples, const PoleSet& poles, const PowerDiagram& pd,
-          const Options& options)
-      : samples_(samples), poles_(poles), deep_(deep_neighbors(poles, pd, options.deep_intersection_cos)),
+          const DeepNeighbors& deep)
+      : samples_(samples), poles_(poles), deep_(deep),
         in_(poles.size(), 0.0), out_(poles.size(), 0.0),
         label_(poles.size(), PoleLabel::Unlabeled), queue_(poles.size()) {
     for (std::size_t p = 0; p < poles.size(); ++p) {
@@ -129,13 +98,8 @@ class Labeler {
     const double tmp = l == PoleLabel::Inner ? in_[p] : out_[p];
     label_[p] = l;
     for (Index k = poles_.sample_offsets[p]; k < poles_.sample_offsets[p + 1]; ++k) {
-      const Index s = poles_.samples[k];
-      const auto& sp = poles_.sample_poles[s];
-      const std::int32_t q = sp[0] == p ? sp[1] : sp[0];
-      if (q == kNoPole) continue;
-      const Point a = poles_.centers[p] - samples_[s], b = poles_.centers[q] - samples_[s];
-      const double w = std::clamp(-a.dot(b) / (a.norm() * b.norm()), 0.0, 1.0);
-      raise(q, opposite(l), tmp * w);
+      const Evidence q = opposite_pole(samples_, poles_, p, poles_.samples[k]);
+      if (q.pole != kNoPole) raise(q.pole, opposite(l), tmp * q.weight);
     }
     for (std::size_t k = deep_.offsets[p]; k < deep_.offsets[p + 1]; ++k)
       raise(deep_.list[k].pole, l, tmp * deep_.list[k].weight);
@@ -143,7 +107,7 @@ class Labeler {
 
   const std::vector<Point>& samples_;
   const PoleSet& poles_;
-  DeepNeighbors deep_;
+  const DeepNeighbors& deep_;
   std::vector<double> in_, out_;
   std::vector<PoleLabel> label_;
   BeliefQueue queue_;
@@ -152,10 +116,10 @@ class Labeler {
 }  // namespace
 
 std::vector<PoleLabel> label_poles(const std::vector<Point>& samples, const PoleSet& poles,
-                                   const PowerDiagram& diagram, const Options& options,
+                                   const PowerDiagram& diagram, const DeepNeighbors& deep,
                                    const ProgressCallback& progress) {
   if (progress) progress(Phase::Labeling, 0.0);
-  auto labels = Labeler(samples, poles, diagram, options).run(progress);
+  auto labels = Labeler(samples, poles, diagram, deep).run(progress);
   if (progress) progress(Phase::Labeling, 1.0);
   return labels;
 }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The pipeline of §5, one step per file:
 //   input_preparation (+ outlier_removal, noise_smoothing) -> delaunay_poles (+ pole_thinning) -> power_diagram
-//   -> labeling (+ small_handle_removal, thin_handle_removal, stray_pieces)
+//   -> labeling (+ label_settling, small_handle_removal, thin_handle_removal, stray_pieces)
 //   -> [sharp_corners, offset_surface, medial_axis_simplification: a new power diagram]
 //   -> crust_extraction (+ intentional_holes, crust_cleanup) -> power_shape
 #include <algorithm>
@@ -13,6 +13,7 @@
 #include "internal/crust_extraction.h"
 #include "internal/handle_locations.h"
 #include "internal/intentional_holes.h"
+#include "internal/label_settling.h"
 #include "internal/labeling.h"
 #include "internal/pole_set.h"
 #include "internal/power_diagram.h"
@@ -186,6 +187,24 @@ void record_handle_repairs(const std::vector<PoleLabel>& before,
   }
 }
 
+// Fig. 8, then its labels settled; the poles settling changed, as repairs.
+std::vector<PoleLabel> label(const std::vector<Point>& samples, const internal::PoleSet& poles,
+                             const internal::PowerDiagram& diagram, const Options& o, Result& r,
+                             const ProgressCallback& fig8) {
+  const internal::DeepNeighbors deep =
+      internal::deep_neighbors(poles, diagram, o.deep_intersection_cos);
+  std::vector<PoleLabel> labels = internal::label_poles(samples, poles, diagram, deep, fig8);
+  if (!o.settle_labels) return labels;
+  const std::vector<PoleLabel> before = labels;
+  internal::settle_labels(samples, poles, diagram, deep, labels);
+  for (std::size_t p = 0; p < labels.size(); ++p) {
+    if (before[p] == labels[p]) continue;
+    r.repairs.push_back({Repair::Kind::LabelSettled, static_cast<Index>(p)});
+    ++r.stats.labels_settled;
+  }
+  return labels;
+}
+
 void remove_first_handles(const internal::PoleSet& poles, const internal::PowerDiagram& diagram,
                           const Options& o, std::vector<PoleLabel>& labels, Result& r,
                           const ProgressCallback& report) {
@@ -265,7 +284,7 @@ Result reconstruct(const std::vector<Point>& points, const Options& options,
   const ProgressCallback fig8 = [&report](Phase phase, double fraction) {
     report(phase, 0.5 * fraction);
   };
-  auto labels = internal::label_poles(prepared.samples, poles, diagram, options, fig8);
+  auto labels = label(prepared.samples, poles, diagram, options, r, fig8);
   remove_first_handles(poles, diagram, options, labels, r, report);
   remove_pieces(poles, diagram, prepared.bounds.center(), options, labels, r, report);
   report(Phase::Labeling, 1.0);

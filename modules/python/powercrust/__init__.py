@@ -107,8 +107,8 @@ def reconstruct(points, *, noise=None, sharp=False, holes=None, offset=0.0, simp
     **fields: any field of Options by name (box_scale, deep_intersection_cos,
         pole_thinning, noise_lambda, outlier_factor, smoothing_neighbors,
         smoothing_rounds, hole_intersection_cos, simplify_delta,
-        min_component_volume, keep_voids, weld_tolerance, ...); they
-        override what the keywords above set.
+        settle_labels, min_component_volume, keep_voids, weld_tolerance,
+        ...); they override what the keywords above set.
 
     Returns a Result. Raises Error (a ValueError) with the library's one-line
     message on bad input (NaN, fewer than 4 points, coplanar, wrong shape)

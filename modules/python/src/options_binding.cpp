@@ -33,6 +33,8 @@ void bind_options(py::module_& m) {
       .def_readwrite("simplify_epsilon", &Options::simplify_epsilon,
                      "§7.3 medial axis simplification epsilon; 0 off.")
       .def_readwrite("simplify_delta", &Options::simplify_delta, "§7.3 redundancy delta.")
+      .def_readwrite("settle_labels", &Options::settle_labels,
+                     "Let each pole take the label its neighbours vote for after Fig. 8.")
       .def_readwrite("handle_factor", &Options::handle_factor, "Small handle removal; 0 off.")
       .def_readwrite("min_component_volume", &Options::min_component_volume,
                      "Remove pieces below this x the largest piece's volume, [0, 1).")

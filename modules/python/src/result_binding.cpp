@@ -78,7 +78,7 @@ void bind_parts(py::class_<ResultObject>& c) {
       .def_property_readonly("repairs", &ResultObject::repairs,
                              "(r, 2) uint32 rows (kind, pole): poles relabeled after the "
                              "labeling; kind 0 tunnel filled, 1 bridge cut, 2 component "
-                             "removed, 3 void filled.")
+                             "removed, 3 void filled, 4 label settled.")
       .def_property_readonly("handles", &ResultObject::handles,
                              "list of dicts (kind 'bridge' or 'tunnel', center, radius, "
                              "spacings, loops, pole): where each loop the solid keeps is "

@@ -17,7 +17,7 @@ py::dict ResultObject::stats() const {
   POWERCRUST_STAT(hidden_poles) POWERCRUST_STAT(inner_poles) POWERCRUST_STAT(outer_poles)
   POWERCRUST_STAT(power_cells) POWERCRUST_STAT(poles_discarded_noise)
   POWERCRUST_STAT(samples_without_poles) POWERCRUST_STAT(poles_same_side)
-  POWERCRUST_STAT(poles_thinned) POWERCRUST_STAT(tunnels_filled) POWERCRUST_STAT(bridges_cut)
+  POWERCRUST_STAT(poles_thinned) POWERCRUST_STAT(labels_settled) POWERCRUST_STAT(tunnels_filled) POWERCRUST_STAT(bridges_cut)
   POWERCRUST_STAT(components_removed) POWERCRUST_STAT(voids_filled)
   POWERCRUST_STAT(faces_omitted_holes) POWERCRUST_STAT(balls_dropped_offset)
   POWERCRUST_STAT(poles_unstable) POWERCRUST_STAT(poles_redundant) POWERCRUST_STAT(crust_vertices)

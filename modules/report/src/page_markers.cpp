@@ -13,7 +13,8 @@ struct KindStyle {
   const char* colour;
 };
 
-constexpr std::array<KindStyle, 4> kStyles{{
+constexpr std::array<KindStyle, 5> kStyles{{
+    {Repair::Kind::LabelSettled, "settled", "Labels settled (pole outvoted by its neighbours)", "#f77f00"},
     {Repair::Kind::TunnelFilled, "tunnel", "Tunnels filled (outer pole made inner)", "#00a651"},
     {Repair::Kind::BridgeCut, "bridge", "Bridges cut (inner pole made outer)", "#d4145a"},
     {Repair::Kind::ComponentRemoved, "component", "Components removed (their inner poles)", "#7b2cbf"},

@@ -99,6 +99,20 @@ struct Options {
   double simplify_epsilon = 0.0;
   double simplify_delta = 0.0;
 
+  // Label settling (not in the paper; false = the paper's labeling as
+  // written). Fig. 8 labels a pole once, from the strongest belief it has
+  // when it comes first in the queue, and labels poles with beliefs both
+  // ways last; a pole with one weak vote can so be labeled before the
+  // neighbours that would have outvoted it. After it, every pole weighs all
+  // the evidence of §5.2 under the final labels (the deep-intersection
+  // weights of its neighbours for their label, the opposite poles of its
+  // samples for the other) and takes the label with the larger sum, until
+  // no pole changes. Measured: two plates 0.04 thick and apart (200k
+  // samples), joined at a corner by one ball labeled from a single 0.2
+  // vote, come out as two pieces; the Happy Buddha's scans give genus 18
+  // instead of 56, Berger dc 16 instead of 43.
+  bool settle_labels = true;
+
   // Spurious handles (not in the paper; 0 = off, the paper as written).
   // After labeling, every handle of the solid whose thinnest cut is below
   // handle_factor times the local sample spacing (the largest

@@ -58,6 +58,7 @@ struct Repair {
     BridgeCut,         // inner pole made outer (Options::handle_factor)
     ComponentRemoved,  // inner pole of a piece below Options::min_component_volume
     VoidFilled,        // outer pole of an enclosed void (Options::keep_voids)
+    LabelSettled,      // pole outvoted by its neighbours (Options::settle_labels)
   };
   Kind kind;
   Index pole;
@@ -97,6 +98,7 @@ struct Statistics {
   std::size_t samples_without_poles = 0;   // §6.2 both poles discarded
   std::size_t poles_same_side = 0;         // §6.2 second pole labeled as the first
   std::size_t poles_thinned = 0;           // inside a larger pole (Options::pole_thinning)
+  std::size_t labels_settled = 0;          // poles relabeled (Options::settle_labels)
   std::size_t tunnels_filled = 0;          // outer poles relabeled (Options::handle_factor)
   std::size_t bridges_cut = 0;             // inner poles relabeled (Options::handle_factor)
   std::size_t components_removed = 0;      // pieces below Options::min_component_volume

@@ -88,6 +88,8 @@ class PowerCrust : public pcl::SurfaceReconstruction<PointInT> {
   }
   double getSimplificationEpsilon() const { return options_.simplify_epsilon; }
   double getSimplificationDelta() const { return options_.simplify_delta; }
+  void setLabelSettling(bool settle) { options_.settle_labels = settle; }
+  bool getLabelSettling() const { return options_.settle_labels; }
   void setHandleFactor(double factor) { options_.handle_factor = factor; }
   double getHandleFactor() const { return options_.handle_factor; }
   void setMinComponentVolume(double fraction_of_largest) {
