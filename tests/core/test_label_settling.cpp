@@ -48,8 +48,8 @@ TEST(LabelSettling, PlatesJoinedAtACornerByOneOutvotedBallComeApart) {
   }
 }
 
-// Off, the labels are Fig. 8's as they fall: nothing is settled.
-TEST(LabelSettling, OffKeepsTheLabelsOfFig8) {
+// Off, nothing is settled on the cloud the default settles (seed 10 above).
+TEST(LabelSettling, OffSettlesNothing) {
   Options o;
   o.settle_labels = false;
   const Result r = reconstruct(sampled_plates(0.5, 51020, 10).samples, o);

@@ -23,11 +23,10 @@ class Settler {
           const DeepNeighbors& deep, std::vector<PoleLabel>& labels)
       : samples_(samples), poles_(poles), pd_(pd), deep_(deep), labels_(labels) {}
 
-  SettlingCounts run() {
+  void run() {
     std::vector<std::int32_t> work(poles_.size());
     for (std::size_t p = 0; p < work.size(); ++p) work[p] = static_cast<std::int32_t>(p);
-    while (!work.empty() && counts_.rounds < kRounds) {
-      ++counts_.rounds;
+    for (int round = 0; !work.empty() && round < kRounds; ++round) {
       std::vector<std::int32_t> next;
       for (const std::int32_t p : work)
         if (outvoted(p)) flip(p, next);
@@ -35,7 +34,6 @@ class Settler {
       next.erase(std::unique(next.begin(), next.end()), next.end());
       work.swap(next);
     }
-    return counts_;
   }
 
  private:
@@ -62,7 +60,6 @@ class Settler {
 
   void flip(std::int32_t p, std::vector<std::int32_t>& next) {
     labels_[p] = inner(p) ? PoleLabel::Outer : PoleLabel::Inner;
-    ++counts_.poles_flipped;
     for (std::size_t k = deep_.offsets[p]; k < deep_.offsets[p + 1]; ++k)
       next.push_back(deep_.list[k].pole);
     for (Index k = poles_.sample_offsets[p]; k < poles_.sample_offsets[p + 1]; ++k) {
@@ -76,15 +73,14 @@ class Settler {
   const PowerDiagram& pd_;
   const DeepNeighbors& deep_;
   std::vector<PoleLabel>& labels_;
-  SettlingCounts counts_;
 };
 
 }  // namespace
 
-SettlingCounts settle_labels(const std::vector<Point>& samples, const PoleSet& poles,
-                             const PowerDiagram& diagram, const DeepNeighbors& deep,
-                             std::vector<PoleLabel>& labels) {
-  return Settler(samples, poles, diagram, deep, labels).run();
+void settle_labels(const std::vector<Point>& samples, const PoleSet& poles,
+                   const PowerDiagram& diagram, const DeepNeighbors& deep,
+                   std::vector<PoleLabel>& labels) {
+  Settler(samples, poles, diagram, deep, labels).run();
 }
 
 }  // namespace powercrust::internal
