@@ -17,8 +17,9 @@ void add_pipeline_options(CLI::App& cli, Arguments& a) {
                  "PCL's normal and median-distance rejectors)")
       ->check(CLI::IsMember({"own", "pcl"}))
       ->capture_default_str();
-  cli.add_option("--global", a.global, "Global alignment after pairwise ICP: rounds, lum or none")
-      ->check(CLI::IsMember({"rounds", "lum", "none"}))
+  cli.add_option("--global", a.global, "Global alignment after pairwise ICP: joint (all poses at once), rounds, lum, none, or "
+                 "auto (joint for poses found from the data, rounds for a conf's)")
+      ->check(CLI::IsMember({"auto", "joint", "rounds", "lum", "none"}))
       ->capture_default_str();
   cli.add_option("--global-rounds", p.registration.global_rounds,
                  "Rounds of the global step (each stops early once no scan moves)")

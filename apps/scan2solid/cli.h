@@ -18,7 +18,7 @@ namespace scan2solid::app {
 struct Arguments {
   std::vector<std::string> inputs;  // one .conf, or point files; none = the bunny
   std::string output, medial_axis, json, samples, write_conf;
-  std::string global = "rounds";
+  std::string global = "auto";
   std::string icp = "own";
   bool quiet = false;
   bool no_refine = false;

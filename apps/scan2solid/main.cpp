@@ -18,6 +18,7 @@
 #include "options_cli.h"
 #include "output_files.h"
 #include "powercrust/scan/pcl_console.h"
+#include "powercrust/scan/range_grid_normals.h"
 #include "plan.h"
 #include "powercrust/error.h"
 #include "powercrust/mesh/atomic_file.h"
@@ -42,11 +43,17 @@ std::string lower_extension(const std::string& path) {
 }
 
 // The mesh module reads PLY (with range_grid) and xyz, honouring
-// --skip-nonfinite; the scan module reads PCD (pcl::io).
+// --skip-nonfinite; the scan module reads PCD (pcl::io). Normals: the
+// file's own where it has them, else the range grid's.
 scan2solid::PointReader point_reader(const pm::ReadOptions& options) {
-  return [options](const std::string& path) {
+  return [options](const std::string& path) -> scan2solid::ScanPoints {
     if (lower_extension(path) == ".pcd") return scan2solid::read_pcd_points(path);
-    return pm::read_point_file(path, options).points;
+    pm::PointCloudData data = pm::read_point_file(path, options);
+    std::vector<Eigen::Vector3d> normals(data.normals.begin(), data.normals.end());
+    if (normals.empty() && !data.grid.empty())
+      normals = scan2solid::range_grid_normals(
+          data.points, {data.grid_width, data.grid_height, std::move(data.grid)});
+    return {std::move(data.points), std::move(normals)};
   };
 }
 
@@ -57,9 +64,11 @@ void apply_arguments(Arguments& a) {
   const bool conf = a.inputs.empty() ||
                     (a.inputs.size() == 1 && lower_extension(a.inputs[0]) == ".conf");
   a.pipeline.find_poses = conf ? a.ignore_poses : !a.posed;
-  r.global = a.global == "lum"    ? scan2solid::GlobalMethod::Lum
-             : a.global == "none" ? scan2solid::GlobalMethod::None
-                                  : scan2solid::GlobalMethod::Rounds;
+  r.global = a.global == "joint"    ? scan2solid::GlobalMethod::Joint
+             : a.global == "rounds" ? scan2solid::GlobalMethod::Rounds
+             : a.global == "lum"    ? scan2solid::GlobalMethod::Lum
+             : a.global == "none"   ? scan2solid::GlobalMethod::None
+                                    : scan2solid::GlobalMethod::Auto;
   r.icp_method = a.icp == "pcl" ? scan2solid::IcpMethod::Pcl : scan2solid::IcpMethod::Own;
   a.pipeline.search.icp_method = r.icp_method;
 }

@@ -10,6 +10,7 @@ powercrust_module_library(scan
   src/scan_pose.cpp
   src/pose_difference.cpp
   src/scan.cpp
+  src/range_grid_normals.cpp
   src/xyz_points.cpp
   src/stage.cpp
   src/matches.cpp
@@ -17,6 +18,7 @@ powercrust_module_library(scan
   src/icp.cpp
   src/overlap_graph.cpp
   src/pose_graph.cpp
+  src/joint_alignment.cpp
   src/registration.cpp
   src/scan_merge.cpp
   src/pose_search.cpp

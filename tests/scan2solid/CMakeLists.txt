@@ -7,9 +7,11 @@ powercrust_add_test(scan2solid_tests
   pose_convention_test.cpp
   icp_test.cpp
   registration_test.cpp
+  joint_alignment_test.cpp
   merge_test.cpp
   pose_search_test.cpp
   scan_readers_test.cpp
+  range_grid_normals_test.cpp
   handle_support_test.cpp
 )
 target_link_libraries(scan2solid_tests PRIVATE PowerCrust::scan)

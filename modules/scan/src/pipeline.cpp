@@ -14,11 +14,23 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// Keeps the listed samples of a scan, and their normals with them.
+void keep_samples(Scan& scan, const std::vector<std::size_t>& kept) {
+  std::vector<Point> points;
+  std::vector<Eigen::Vector3d> normals;
+  for (std::size_t i : kept) {
+    points.push_back(scan.points[i]);
+    if (!scan.normals.empty()) normals.push_back(scan.normals[i]);
+  }
+  scan.points = std::move(points);
+  scan.normals = std::move(normals);
+}
+
 void filter_scans(std::vector<Scan>& scans, const PipelineOptions& o,
                   const StageProgress& progress) {
   report(progress, Stage::Filtering, 0, scans.size());
   for (std::size_t s = 0; s < scans.size(); ++s) {
-    if (o.filter) scans[s].points = remove_outliers(scans[s].points, o.outliers);
+    if (o.filter) keep_samples(scans[s], outlier_free_indices(scans[s].points, o.outliers));
     report(progress, Stage::Filtering, s + 1, scans.size());
   }
 }
@@ -69,6 +81,8 @@ void register_active(std::vector<Scan>& scans, const std::vector<std::size_t>& a
                      const PipelineOptions& o, const StageProgress& progress, PipelineReport& r) {
   std::vector<Scan> subset;
   RegistrationOptions ro = o.registration;
+  if (ro.global == GlobalMethod::Auto)
+    ro.global = r.poses_searched ? GlobalMethod::Joint : GlobalMethod::Rounds;
   for (std::size_t k = 0; k < active.size(); ++k) {
     if (active[k] == o.registration.anchor) ro.anchor = k;
     subset.push_back(std::move(scans[active[k]]));

@@ -42,7 +42,7 @@ void prepare(Workspace& w, const std::vector<Scan>& scans, const PoseSearchOptio
   for (const Scan& scan : scans) {
     if (scan.points.size() < 3)
       throw powercrust::Error(scan.name + ": fewer than 3 points left to register");
-    w.surfaces.emplace_back(scan.points);
+    w.surfaces.emplace_back(scan.points, ScanSurface::kNormalNeighbours, scan.normals);
     w.samples.push_back(even_subset(scan.points.size(), o.icp_samples));
   }
   w.spacing = median_sample_spacing(w.surfaces);

@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "powercrust/scan/icp.h"
+#include "powercrust/scan/joint_alignment.h"
 #include "powercrust/scan/lum_alignment.h"
 #include "powercrust/scan/overlap_graph.h"
 #include "powercrust/error.h"
@@ -40,7 +41,7 @@ void build_surfaces(Workspace& w, const std::vector<Scan>& scans, const Registra
   for (const Scan& scan : scans) {
     if (scan.points.size() < 3)
       throw powercrust::Error(scan.name + ": fewer than 3 points left to register");
-    w.surfaces.emplace_back(scan.points, o.normal_neighbours);
+    w.surfaces.emplace_back(scan.points, o.normal_neighbours, scan.normals);
     w.poses.push_back(scan.pose);
     const std::size_t n = scan.points.size();
     w.icp_samples.push_back(even_subset(n, o.icp_samples));
@@ -126,6 +127,21 @@ void sweep_rounds(Workspace& w, const RegistrationOptions& o, const StageProgres
   }
 }
 
+void joint_global(Workspace& w, const RegistrationOptions& o, const StageProgress& progress) {
+  JointSettings settings;
+  settings.anchor = o.anchor;
+  settings.max_iterations = o.joint_iterations;
+  settings.start_distance = w.icp.end_distance;
+  settings.end_distance = w.icp.end_distance;
+  settings.min_normal_cos = o.min_normal_cos;
+  settings.min_motion = w.icp.min_motion;
+  const auto step = [&](int iteration) {
+    report(progress, Stage::Global, std::size_t(iteration), std::size_t(o.joint_iterations));
+  };
+  w.poses = joint_alignment(w.surfaces, w.poses, w.icp_samples, w.graph, settings, step).poses;
+  report(progress, Stage::Global, std::size_t(o.joint_iterations), std::size_t(o.joint_iterations));
+}
+
 double largest_motion(const Workspace& w, const Scan& scan, std::size_t s) {
   double largest = 0;
   for (std::size_t i : w.residual_samples[s])
@@ -140,11 +156,15 @@ void refine(Workspace& w, const RegistrationOptions& o, const StageProgress& pro
     report(progress, Stage::Pairwise, 0, w.order.size() - 1);
     icp_sweep(w, progress, Stage::Pairwise);
   }
-  if (o.global == GlobalMethod::None || o.global_rounds < 1) return;
+  if (o.global == GlobalMethod::None) return;
+  if (o.global != GlobalMethod::Joint && o.global_rounds < 1) return;
   StageTimer timer(r.stage_seconds[int(Stage::Global)]);
-  report(progress, Stage::Global, 0, std::size_t(o.global_rounds));
+  const int steps = o.global == GlobalMethod::Joint ? o.joint_iterations : o.global_rounds;
+  report(progress, Stage::Global, 0, std::size_t(steps));
   if (o.global == GlobalMethod::Lum) lum_rounds(w, o, progress, o.anchor);
-  if (o.global == GlobalMethod::Rounds) sweep_rounds(w, o, progress);
+  if (o.global == GlobalMethod::Rounds || o.global == GlobalMethod::Auto)
+    sweep_rounds(w, o, progress);
+  if (o.global == GlobalMethod::Joint) joint_global(w, o, progress);
 }
 
 // Trees, normals, the sample spacing and the distances derived from it, and

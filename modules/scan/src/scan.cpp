@@ -11,8 +11,13 @@ namespace {
 Scan read_scan(const std::string& path, const Pose& pose, const PointReader& reader) {
   Scan scan;
   scan.name = std::filesystem::path(path).filename().string();
-  scan.points = reader(path);
+  ScanPoints read = reader(path);
+  scan.points = std::move(read.points);
+  scan.normals = std::move(read.normals);
   if (scan.points.empty()) throw powercrust::Error(path + ": no points");
+  if (!scan.normals.empty() && scan.normals.size() != scan.points.size())
+    throw powercrust::Error(path + ": " + std::to_string(scan.normals.size()) + " normals for " +
+                            std::to_string(scan.points.size()) + " points");
   scan.initial_pose = scan.pose = pose;
   return scan;
 }

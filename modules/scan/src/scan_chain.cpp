@@ -2,11 +2,13 @@
 #include "powercrust/scan/scan_chain.h"
 
 #include <cmath>
+#include <cstdint>
 
 #include <pcl/features/normal_3d.h>
 #include <pcl/search/kdtree.h>
 
 #include "powercrust/error.h"
+#include "powercrust/scan/range_grid_normals.h"
 
 namespace powercrust::scan {
 
@@ -41,6 +43,19 @@ pcl::PointCloud<pcl::PointNormal>::Ptr point_normal_cloud(const std::vector<Poin
   return out;
 }
 
+ScanPoints scan_points_of(const pcl::PointCloud<pcl::PointXYZ>& cloud) {
+  ScanPoints out;
+  RangeGrid grid{int(cloud.width), int(cloud.height), {}};
+  for (const auto& p : cloud) {
+    const bool seen = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+    grid.cells.push_back(seen ? std::int32_t(out.points.size()) : -1);
+    if (seen) out.points.emplace_back(p.x, p.y, p.z);
+  }
+  if (cloud.isOrganized() && grid.cells.size() == std::size_t(grid.width) * std::size_t(grid.height))
+    out.normals = range_grid_normals(out.points, grid);
+  return out;
+}
+
 ChainResult align_and_merge(const std::vector<CloudScan>& clouds, const PipelineOptions& options,
                             const StageProgress& progress) {
   if (clouds.empty()) throw powercrust::Error("no scans");
@@ -49,9 +64,9 @@ ChainResult align_and_merge(const std::vector<CloudScan>& clouds, const Pipeline
     if (!c.cloud) throw powercrust::Error(c.name + ": no cloud");
     Scan scan;
     scan.name = c.name;
-    for (const auto& p : *c.cloud)
-      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
-        scan.points.emplace_back(p.x, p.y, p.z);
+    ScanPoints read = scan_points_of(*c.cloud);
+    scan.points = std::move(read.points);
+    scan.normals = std::move(read.normals);
     if (scan.points.empty()) throw powercrust::Error(c.name + ": no points");
     scan.initial_pose = scan.pose = c.pose;
     scans.push_back(std::move(scan));

@@ -18,26 +18,42 @@ struct ScanSurface::Tree {
 
 namespace {
 
-std::vector<Eigen::Vector3d> estimate_normals(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
-                                              const pcl::search::KdTree<pcl::PointXYZ>::Ptr& search,
-                                              int neighbours) {
+// PCA normals (pcl::NormalEstimation over k neighbours) of the listed
+// samples, written into `normals`.
+void estimate_normals(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
+                      const pcl::search::KdTree<pcl::PointXYZ>::Ptr& search, int neighbours,
+                      const pcl::IndicesPtr& wanted, std::vector<Eigen::Vector3d>& normals) {
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
   estimation.setInputCloud(cloud);
+  estimation.setIndices(wanted);
   estimation.setSearchMethod(search);
   estimation.setKSearch(neighbours);
-  pcl::PointCloud<pcl::Normal> normals;
-  estimation.compute(normals);
-  std::vector<Eigen::Vector3d> out(normals.size(), Eigen::Vector3d::UnitZ());
-  for (std::size_t i = 0; i < normals.size(); ++i) {
-    const Eigen::Vector3d n = normals[i].getNormalVector3fMap().cast<double>();
-    if (n.allFinite() && n.norm() > 0.5) out[i] = n.normalized();  // else: too few neighbours
+  pcl::PointCloud<pcl::Normal> fitted;  // one per wanted index, in order
+  estimation.compute(fitted);
+  for (std::size_t k = 0; k < fitted.size(); ++k) {
+    const Eigen::Vector3d n = fitted[k].getNormalVector3fMap().cast<double>();
+    // Too few neighbours: any direction, which the normal test then rejects.
+    normals[std::size_t((*wanted)[k])] =
+        n.allFinite() && n.norm() > 0.5 ? n.normalized() : Eigen::Vector3d::UnitZ();
   }
-  return out;
+}
+
+// The given normals where they are usable; the samples without one.
+pcl::IndicesPtr take_given_normals(const std::vector<Eigen::Vector3d>& given,
+                                   std::vector<Eigen::Vector3d>& normals) {
+  pcl::IndicesPtr missing(new pcl::Indices);
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    const bool usable = i < given.size() && given[i].allFinite() && given[i].norm() > 0.5;
+    if (usable) normals[i] = given[i].normalized();
+    else missing->push_back(static_cast<pcl::index_t>(i));
+  }
+  return missing;
 }
 
 }  // namespace
 
-ScanSurface::ScanSurface(const std::vector<Point>& points, int normal_neighbours)
+ScanSurface::ScanSurface(const std::vector<Point>& points, int normal_neighbours,
+                         const std::vector<Eigen::Vector3d>& normals)
     : points_(points), tree_(std::make_unique<Tree>()) {
   if (points_.size() < 3) throw powercrust::Error("a scan needs at least 3 points");
   tree_->cloud->reserve(points_.size());
@@ -45,7 +61,12 @@ ScanSurface::ScanSurface(const std::vector<Point>& points, int normal_neighbours
     tree_->cloud->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
   tree_->search->setInputCloud(tree_->cloud);
   for (const Point& p : points_) box_.extend(p);
-  normals_ = estimate_normals(tree_->cloud, tree_->search, normal_neighbours);
+  if (!normals.empty() && normals.size() != points_.size())
+    throw powercrust::Error("a scan's normals must be one per point");
+  normals_.assign(points_.size(), Eigen::Vector3d::UnitZ());
+  const pcl::IndicesPtr missing = take_given_normals(normals, normals_);
+  if (!missing->empty())
+    estimate_normals(tree_->cloud, tree_->search, normal_neighbours, missing, normals_);
 }
 
 ScanSurface::~ScanSurface() = default;

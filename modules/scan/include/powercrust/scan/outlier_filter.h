@@ -20,5 +20,8 @@ struct OutlierOptions {
 // The points that pass (order kept). Fewer than k+1 points pass unchanged.
 std::vector<Point> remove_outliers(const std::vector<Point>& points,
                                    const OutlierOptions& options = {});
+// The same test: the indices of the points that pass, ascending.
+std::vector<std::size_t> outlier_free_indices(const std::vector<Point>& points,
+                                              const OutlierOptions& options = {});
 
 }  // namespace powercrust::scan

@@ -18,11 +18,26 @@ namespace powercrust::scan {
 // only 0.159, Rounds 0.157, Lum 0.171 mm. PCL's LUM weighs every scan pair
 // alike whatever its overlap (its edge information is M'M over the summed,
 // not the mean, squared error) and fits points, not planes, so it pulls good
-// pairs towards the thin ones; hence Rounds is the default.
+// pairs towards the thin ones.
+//
+// Rounds and Joint, measured from the conf poses (median point-to-plane
+// residual per scan, mean over the scans; bench/registration_compare,
+// 2026-12-18):
+//   bunny, 10 scans:   conf 0.0890 mm, Rounds 0.0877, Joint 0.0846;
+//   Buddha, 15 scans:  conf 0.0649 mm, Rounds 0.0687, Joint 0.0438.
+// Joint is the optimum of one objective: from the Buddha's conf and from
+// poses found without it, it ends within 0.011 mm. Rounds is not (each ICP
+// minimises its own scan's distances, a game rather than a descent) and
+// drifts: on the Buddha 0.61 mm from the conf after 3 rounds, 1.99 mm after
+// 10, 11 mm after 40, the residuals rising. Joint's optimum lies farther
+// from given poses that came out of a larger alignment (the Buddha's conf
+// aligned other scan groups too: 1.96 mm), hence Auto.
 enum class GlobalMethod {
+  Auto,    // Joint for poses found from the data, Rounds for given poses
   None,    // pairwise ICP only
   Rounds,  // repeated Gauss-Seidel rounds of "each scan against all its neighbours"
   Lum,     // Lu & Milios over the pairs' correspondences (pcl LUM), repeated
+  Joint,   // all poses at once, one point-to-plane problem (joint_alignment.h)
 };
 
 // Distances are multiples of the scans' measured sample spacing, so the
@@ -41,9 +56,10 @@ struct RegistrationOptions {
   double neighbour_gate = 8;
   double min_overlap = 0.1;
   double min_normal_cos = 0.5;  // matched normals within 60 degrees
-  GlobalMethod global = GlobalMethod::Rounds;
+  GlobalMethod global = GlobalMethod::Auto;  // register_scans: Auto is Rounds
   int global_rounds = 3;
   int lum_iterations = 5;  // LUM solves per round
+  int joint_iterations = 50;  // Joint: at most this many solves
   int normal_neighbours = 16;
   IcpMethod icp_method = IcpMethod::Own;  // see icp.h
 };

@@ -2,6 +2,7 @@
 #pragma once
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "powercrust/scan/conf_file.h"
@@ -14,15 +15,28 @@ namespace powercrust::scan {
 struct Scan {
   std::string name;                      // file name, for reports
   std::vector<Point> points;             // scan frame
+  // Unit normals in the scan frame, one per point, as read (a file's own
+  // normals, or the range grid's: range_grid_normals.h); a zero vector, or
+  // none at all, leaves that normal to a fit in space (scan_surface.h).
+  std::vector<Eigen::Vector3d> normals;
   Pose initial_pose = Pose::Identity();  // from the conf (identity without one)
   Pose pose = Pose::Identity();          // current estimate
 
   std::vector<Point> world_points() const { return transformed(points, pose); }
 };
 
+// What a reader gives: the samples, and their normals where it knows them
+// (empty, or one per sample). Made from a plain point list too.
+struct ScanPoints {
+  ScanPoints(std::vector<Point> p = {}, std::vector<Eigen::Vector3d> n = {})
+      : points(std::move(p)), normals(std::move(n)) {}
+  std::vector<Point> points;
+  std::vector<Eigen::Vector3d> normals;
+};
+
 // Reads the samples of one point file (its vertices; faces are ignored).
 // Throws powercrust::Error naming the file when it cannot be read.
-using PointReader = std::function<std::vector<Point>(const std::string& path)>;
+using PointReader = std::function<ScanPoints(const std::string& path)>;
 
 // The readers of this module, all throwing powercrust::Error
 // ("path[:line]: reason") on a missing, malformed or empty file:

@@ -26,7 +26,9 @@ namespace powercrust::scan {
 
 struct CloudScan {
   std::string name;  // for reports
-  pcl::PointCloud<pcl::PointXYZ>::ConstPtr cloud;  // the scan's own frame; NaN points are skipped
+  // The scan's own frame; NaN points are skipped. An organised cloud (a
+  // range image: height > 1) gives its normals from the pixel grid.
+  pcl::PointCloud<pcl::PointXYZ>::ConstPtr cloud;
   Pose pose = Pose::Identity();  // scan frame -> world (a guess; ignored with find_poses)
 };
 
@@ -43,6 +45,10 @@ struct ChainResult {
 ChainResult align_and_merge(const std::vector<CloudScan>& scans,
                             const PipelineOptions& options = {},
                             const StageProgress& progress = {});
+
+// A cloud's finite points and, for an organised cloud, their normals from
+// its pixel grid (range_grid_normals.h; none for an unorganised one).
+ScanPoints scan_points_of(const pcl::PointCloud<pcl::PointXYZ>& cloud);
 
 // Points to a PointNormal cloud with normals as in ChainResult::merged.
 pcl::PointCloud<pcl::PointNormal>::Ptr point_normal_cloud(const std::vector<Point>& points);

@@ -14,8 +14,11 @@ namespace powercrust::scan {
 // poses change. PCL stays inside the .cpp.
 class ScanSurface {
  public:
-  // normal_neighbours: samples used to fit each tangent plane (PCA).
-  ScanSurface(const std::vector<Point>& points, int normal_neighbours = 16);
+  static constexpr int kNormalNeighbours = 16;
+  // normal_neighbours: samples used to fit each tangent plane (PCA) where
+  // `normals` (empty, or one per point) gives none: a zero vector there.
+  explicit ScanSurface(const std::vector<Point>& points, int normal_neighbours = kNormalNeighbours,
+                       const std::vector<Eigen::Vector3d>& normals = {});
   ~ScanSurface();
   ScanSurface(ScanSurface&&) noexcept;
   ScanSurface& operator=(ScanSurface&&) noexcept;
