@@ -56,6 +56,8 @@ void print_points(const PipelineReport& r, std::FILE* out) {
   const Units u = units_of(r);
   std::fprintf(out, "scans read        %zu, %zu points\n", r.scans.size(), r.points_read);
   std::fprintf(out, "after filtering   %zu points\n", r.points_kept);
+  std::fprintf(out, "registration      global step %s; normals %zu read, %zu fitted\n",
+               global_method_name(r.global), r.normals_given, r.normals_fitted);
   std::fprintf(out, "after merging     %zu points (leaf %s; spacing %s per scan, %s merged)\n",
                r.points_merged, length(r.leaf, u).c_str(), length(r.spacing, u).c_str(),
                length(r.merged_spacing, u).c_str());

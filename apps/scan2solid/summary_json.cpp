@@ -91,7 +91,10 @@ void write_points(std::ostream& out, const PipelineReport& r) {
   out << "  \"points_read\": " << r.points_read << ",\n  \"points_kept\": " << r.points_kept
       << ",\n  \"points_merged\": " << r.points_merged << ",\n  \"spacing\": " << number(r.spacing)
       << ",\n  \"merge_leaf\": " << number(r.leaf)
-      << ",\n  \"merged_spacing\": " << number(r.merged_spacing) << ",\n";
+      << ",\n  \"merged_spacing\": " << number(r.merged_spacing)
+      << ",\n  \"registration\": {\"global\": \"" << global_method_name(r.global)
+      << "\", \"normals_read\": " << r.normals_given
+      << ", \"normals_fitted\": " << r.normals_fitted << "},\n";
 }
 
 void write_crust(std::ostream& out, const CrustSummary& c) {

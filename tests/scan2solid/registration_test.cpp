@@ -77,6 +77,16 @@ TEST_F(TwoScans, KeepsAGoodAlignment) {
   EXPECT_EQ(report.scans[1].neighbours[0], 0u);
 }
 
+TEST_F(TwoScans, ReportsWhichNormalsWereReadAndWhichFitted) {
+  std::vector<Scan> scans = *scans_;
+  scans[0].normals.assign(scans[0].points.size(), Eigen::Vector3d::UnitZ());
+  scans[0].normals[0] = Eigen::Vector3d::Zero();  // no normal there: fitted
+  const RegistrationReport report = register_scans(scans);
+  EXPECT_EQ(report.normals_given, scans[0].points.size() - 1);
+  EXPECT_EQ(report.normals_fitted, scans[1].points.size() + 1);
+  EXPECT_EQ(report.global, GlobalMethod::Rounds);  // Auto, for given poses
+}
+
 TEST_F(TwoScans, NoRefineOnlyMeasures) {
   std::vector<Scan> scans = *scans_;
   RegistrationOptions options;

@@ -91,6 +91,9 @@ void register_active(std::vector<Scan>& scans, const std::vector<std::size_t>& a
   for (int s = 0; s < kStageCount; ++s) r.stage_seconds[s] += reg.stage_seconds[s];
   r.notes.insert(r.notes.end(), reg.notes.begin(), reg.notes.end());
   r.spacing = reg.spacing;
+  r.global = reg.global;
+  r.normals_given = reg.normals_given;
+  r.normals_fitted = reg.normals_fitted;
   for (std::size_t k = 0; k < active.size(); ++k) {
     ScanAlignment a = reg.scans[k];
     for (std::size_t& n : a.neighbours) n = active[n];  // back to the caller's numbering

@@ -158,6 +158,7 @@ void refine(Workspace& w, const RegistrationOptions& o, const StageProgress& pro
   }
   if (o.global == GlobalMethod::None) return;
   if (o.global != GlobalMethod::Joint && o.global_rounds < 1) return;
+  r.global = o.global == GlobalMethod::Auto ? GlobalMethod::Rounds : o.global;
   StageTimer timer(r.stage_seconds[int(Stage::Global)]);
   const int steps = o.global == GlobalMethod::Joint ? o.joint_iterations : o.global_rounds;
   report(progress, Stage::Global, 0, std::size_t(steps));
@@ -174,6 +175,10 @@ void prepare(Workspace& w, const std::vector<Scan>& scans, const RegistrationOpt
   StageTimer timer(r.stage_seconds[int(Stage::Surfaces)]);
   report(progress, Stage::Surfaces, 0, scans.size());
   build_surfaces(w, scans, o, progress);
+  for (const ScanSurface& s : w.surfaces) {
+    r.normals_fitted += s.fitted_normals();
+    r.normals_given += s.size() - s.fitted_normals();
+  }
   r.spacing = median_sample_spacing(w.surfaces);
   set_distances(w, o, r.spacing);
   const MatchRule near{o.neighbour_gate * r.spacing, o.min_normal_cos};
@@ -190,6 +195,17 @@ void timed_measure(const Workspace& w, RegistrationReport& r, Stage stage,
 }
 
 }  // namespace
+
+const char* global_method_name(GlobalMethod method) {
+  switch (method) {
+    case GlobalMethod::Auto: return "auto";
+    case GlobalMethod::None: return "none";
+    case GlobalMethod::Rounds: return "rounds";
+    case GlobalMethod::Lum: return "lum";
+    case GlobalMethod::Joint: return "joint";
+  }
+  return "none";
+}
 
 RegistrationReport register_scans(std::vector<Scan>& scans, const RegistrationOptions& o,
                                   const StageProgress& progress) {

@@ -65,6 +65,7 @@ ScanSurface::ScanSurface(const std::vector<Point>& points, int normal_neighbours
     throw powercrust::Error("a scan's normals must be one per point");
   normals_.assign(points_.size(), Eigen::Vector3d::UnitZ());
   const pcl::IndicesPtr missing = take_given_normals(normals, normals_);
+  fitted_normals_ = missing->size();
   if (!missing->empty())
     estimate_normals(tree_->cloud, tree_->search, normal_neighbours, missing, normals_);
 }

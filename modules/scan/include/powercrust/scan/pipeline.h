@@ -57,6 +57,8 @@ struct PipelineReport {
   std::vector<PairEdge> pairs_kept;  // and kept after their ICP (scan indices)
   double feature_voxel = 0;
   double merged_spacing = 0;  // median nearest-neighbour spacing of the output
+  GlobalMethod global = GlobalMethod::None;  // the global step that ran
+  std::size_t normals_given = 0, normals_fitted = 0;  // see RegistrationReport
   std::array<double, kStageCount> stage_seconds{};
 };
 

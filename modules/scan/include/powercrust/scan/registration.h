@@ -78,10 +78,16 @@ struct ScanAlignment {
 
 struct RegistrationReport {
   double spacing = 0;  // median nearest-neighbour spacing within a scan
+  GlobalMethod global = GlobalMethod::None;  // the global step that ran
+  std::size_t normals_given = 0;   // normals read with the samples (file, range grid)
+  std::size_t normals_fitted = 0;  // and fitted by PCA (scan_surface.h)
   std::vector<ScanAlignment> scans;
   std::vector<std::string> notes;
   std::array<double, kStageCount> stage_seconds{};
 };
+
+// "joint", "rounds", "lum", "none" (Auto: "auto").
+const char* global_method_name(GlobalMethod method);
 
 // Refines scans[i].pose (all but the anchor) and measures the residuals
 // before and after. Throws powercrust::Error on an empty scan list.

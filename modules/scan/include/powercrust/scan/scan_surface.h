@@ -27,6 +27,8 @@ class ScanSurface {
   const Point& point(std::size_t i) const { return points_[i]; }
   // Unoriented (sign arbitrary): only used as a plane, |n . d|.
   const Eigen::Vector3d& normal(std::size_t i) const { return normals_[i]; }
+  // How many normals were fitted here (PCA) rather than given.
+  std::size_t fitted_normals() const { return fitted_normals_; }
 
   // The sample nearest to q (scan frame) if one is closer than
   // max_distance; found = false otherwise. Far queries (the scan's other
@@ -44,6 +46,7 @@ class ScanSurface {
   struct Tree;
   std::vector<Point> points_;
   std::vector<Eigen::Vector3d> normals_;
+  std::size_t fitted_normals_ = 0;
   Eigen::AlignedBox3d box_;
   std::unique_ptr<Tree> tree_;
 };
