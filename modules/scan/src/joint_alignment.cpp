@@ -6,6 +6,8 @@
 
 #include <Eigen/Dense>
 
+#include "powercrust/scan/point_to_plane.h"
+
 namespace powercrust::scan {
 namespace {
 
@@ -37,9 +39,8 @@ Point world_centroid(const ScanSurface& surface, const Pose& pose,
 struct NormalEquations {
   Eigen::MatrixXd A;
   Eigen::VectorXd b;
-  double scale = 0;                     // Cauchy scale; 0: plain least squares
-  std::vector<double> distances;        // of every match, for the next gate
-  std::vector<double> plane_distances;  // for the next scale
+  double scale = 0;            // Cauchy scale; 0: plain least squares
+  std::vector<Match> matches;  // all of them, for the next gate and scale
 
   explicit NormalEquations(int blocks)
       : A(Eigen::MatrixXd::Zero(6 * blocks, 6 * blocks)), b(Eigen::VectorXd::Zero(6 * blocks)) {}
@@ -61,25 +62,9 @@ struct NormalEquations {
         if (blocks[v] >= 0)
           A.block<6, 6>(6 * blocks[u], 6 * blocks[v]) += rows[u] * rows[v].transpose();
     }
-    distances.push_back(m.distance());
-    plane_distances.push_back(std::abs(r));
+    matches.push_back(m);
   }
 };
-
-Pose small_motion(const Vector6& x, const Point& centre) {
-  Pose step = Pose::Identity();
-  const Eigen::Vector3d omega = x.head<3>();
-  if (omega.norm() > 0)
-    step.linear() = Eigen::AngleAxisd(omega.norm(), omega.normalized()).toRotationMatrix();
-  step.translation() = centre - step.linear() * centre + x.tail<3>();
-  return step;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
 
 // One Gauss-Newton step of all unknown poses against the matches found at
 // `gate`; returns the equations (for the next gate and scale) and moves
@@ -104,7 +89,8 @@ NormalEquations joint_step(const std::vector<ScanSurface>& surfaces, std::vector
   largest = x.allFinite() ? 0 : -1;
   for (std::size_t s = 0; s < surfaces.size() && largest >= 0; ++s) {
     if (block[s] < 0) continue;
-    const Pose motion = small_motion(x.segment<6>(6 * block[s]), centre[s]);
+    const Pose motion =
+        small_motion(x.segment<3>(6 * block[s]), x.segment<3>(6 * block[s] + 3), centre[s]);
     for (std::size_t i : samples[s]) {
       const Point p = poses[s] * surfaces[s].point(i);
       largest = std::max(largest, (motion * p - p).norm());
@@ -131,10 +117,11 @@ JointOutcome joint_alignment(const std::vector<ScanSurface>& surfaces, std::vect
     const NormalEquations eq = joint_step(surfaces, poses, samples, graph, block, blocks, gate,
                                           scale, settings.min_normal_cos, largest);
     if (step) step(out.iterations);
-    if (largest < 0) break;  // a singular system: keep the poses as they are
+    // A singular system, or no overlap left: keep the poses as they are.
+    if (largest < 0 || eq.matches.empty()) break;
     // 1.4826 x the median absolute residual estimates its standard deviation.
-    scale = 1.4826 * median(eq.plane_distances);
-    const double next = std::clamp(3 * median(eq.distances), settings.end_distance, gate);
+    scale = 1.4826 * median_plane_distance(eq.matches);
+    const double next = std::clamp(3 * median_distance(eq.matches), settings.end_distance, gate);
     if (largest < settings.min_motion) {
       if (gate <= settings.end_distance) break;
       gate = std::max(settings.end_distance, std::min(next, gate / 2));

@@ -34,12 +34,15 @@ Pose point_to_plane_step(const std::vector<Match>& matches) {
   if (solver.info() != Eigen::Success || solver.vectorD().minCoeff() <= 1e-9 * scale)
     return Pose::Identity();
   const Eigen::Matrix<double, 6, 1> x = solver.solve(b);
-  const Eigen::Vector3d omega = x.head<3>();
+  return small_motion(x.head<3>(), x.tail<3>(), c);
+}
+
+Pose small_motion(const Eigen::Vector3d& omega, const Eigen::Vector3d& t, const Point& centre) {
   Pose step = Pose::Identity();
   if (omega.norm() > 0)
     step.linear() = Eigen::AngleAxisd(omega.norm(), omega.normalized()).toRotationMatrix();
-  // Rotate about c, then translate: p -> R (p - c) + c + t.
-  step.translation() = c - step.linear() * c + x.tail<3>();
+  // Rotate about the centre, then translate: p -> R (p - c) + c + t.
+  step.translation() = centre - step.linear() * centre + t;
   return step;
 }
 

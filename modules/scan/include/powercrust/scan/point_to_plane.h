@@ -13,4 +13,8 @@ namespace powercrust::scan {
 // freedom (fewer than six, or a plane-like overlap).
 Pose point_to_plane_step(const std::vector<Match>& matches);
 
+// The rigid motion of a linearised step: rotation by the vector omega
+// (axis times angle) about `centre`, then translation by t.
+Pose small_motion(const Eigen::Vector3d& omega, const Eigen::Vector3d& t, const Point& centre);
+
 }  // namespace powercrust::scan
