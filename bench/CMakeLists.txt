@@ -3,6 +3,12 @@
 add_executable(powercrust_bench floor_vs_full.cpp shape_samples.cpp)
 target_link_libraries(powercrust_bench PRIVATE PowerCrust::core PowerCrust::mesh powercrust_cgal)
 
+# noise_cost: what Options::noise_auto costs, the estimate on clean samples
+# and the denoising on noisy ones, beside the reconstruction (README.md).
+add_executable(noise_cost noise_cost.cpp shape_samples.cpp)
+target_link_libraries(noise_cost PRIVATE PowerCrust::core powercrust_cgal)
+target_compile_definitions(noise_cost PRIVATE CGAL_EIGEN3_ENABLED)  # jet fitting
+
 # powercrust_compare: the app against the original program, CGAL's
 # advancing-front reconstruction and the Delaunay triangulation alone, in
 # one run (see README.md, "Speed against other programs").

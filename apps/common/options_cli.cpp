@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "options_cli.h"
 
+#include <exception>
 #include <string>
 
 namespace powercrust::app {
@@ -37,6 +38,25 @@ void add_basic_options(CLI::App& cli, Options& o) {
   cli.add_option("--threads", o.threads, "Worker threads for the noise handling and the poles (0 = all cores; the triangulations run on one)")->capture_default_str();
 }
 
+// --noise VALUE: "auto", or a lambda in [0, 0.99].
+void parse_noise(const std::string& value, Options& o) {
+  if (value == "auto") {
+    o.noise_auto = true;
+    return;
+  }
+  double lambda = 0;
+  std::size_t used = 0;
+  try {
+    lambda = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != value.size() || !(lambda >= 0.0 && lambda <= 0.99))
+    throw CLI::ValidationError("--noise", "'" + value + "' is not auto or a number in [0, 0.99]");
+  o.noise_auto = false;
+  o.noise_lambda = lambda;
+}
+
 // An option whose value may be left out: alone it means `alone`.
 CLI::Option* add_optional_value(CLI::App& cli, const char* name, double& field, const char* alone,
                                 const char* help_before, const char* help_after) {
@@ -46,12 +66,17 @@ CLI::Option* add_optional_value(CLI::App& cli, const char* name, double& field, 
 }
 
 void add_practical_options(CLI::App& cli, Options& o) {
-  add_optional_value(cli, "--noise", o.noise_lambda, kDefaultLambda,
-                     "Noisy data: skinnyness test of §6.1 with LAMBDA, the estimate of r' "
-                     "(alone: ",
-                     "), and --outliers 4 --smooth 48 unless given; write --noise=L before "
-                     "positional arguments")
-      ->check(CLI::Range(0.0, 0.99));
+  cli.add_option_function<std::string>(
+         "--noise", [&o](const std::string& value) { parse_noise(value, o); },
+         std::string("Noise handling: auto (measured from the samples: nothing on clean ones, "
+                     "else the test, outlier removal and smoothing as the level calls for), "
+                     "0 (off), or LAMBDA: the skinnyness test of §6.1 with LAMBDA, the estimate "
+                     "of r' (alone: ") +
+             kDefaultLambda +
+             "), and --outliers 4 --smooth 48 unless given; write --noise=L before "
+             "positional arguments")
+      ->expected(0, 1)
+      ->default_str(kDefaultLambda);
   cli.add_option("--outliers", o.outlier_factor,
                  "Drop samples whose RMS distance to their 24 nearest exceeds F x the average "
                  "spacing (0 = off)")
@@ -107,8 +132,10 @@ void add_algorithm_options(CLI::App& cli, Options& options) {
 }
 
 void finish_algorithm_options(const CLI::App& cli, Options& o) {
-  if (o.sharp_corners && cli.count("--noise") == 0) o.noise_lambda = kSharpLambda;
-  if (cli.count("--noise") > 0 && o.noise_lambda > 0) {
+  if (o.sharp_corners && (cli.count("--noise") == 0 || o.noise_auto)) o.noise_lambda = kSharpLambda;
+  // Outliers or smoothing asked for by name: the user's choice, not the estimate's.
+  if (cli.count("--outliers") > 0 || cli.count("--smooth") > 0) o.noise_auto = o.noise_auto && cli.count("--noise") > 0;
+  if (cli.count("--noise") > 0 && !o.noise_auto && o.noise_lambda > 0) {
     Options noisy = o;
     enable_noise_handling(noisy, o.noise_lambda);
     if (cli.count("--outliers") == 0) o.outlier_factor = noisy.outlier_factor;

@@ -4,6 +4,12 @@
 namespace powercrust::app {
 namespace {
 
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
+
 std::string line(const char* format, std::size_t a, std::size_t b = 0) {
   char text[160];
   std::snprintf(text, sizeof text, format, a, b);
@@ -42,8 +48,25 @@ std::vector<std::string> handle_site_lines(const std::vector<HandleSite>& sites,
   return lines;
 }
 
-std::vector<std::string> practical_part_report(const Statistics& s, const Options& o) {
+std::string noise_estimate_line(const Result& r) {
+  const NoiseEstimate& e = r.noise;
+  const Options& o = r.options_used;
+  std::string chosen;
+  if (o.noise_lambda > 0) chosen += ", the test (lambda " + number(o.noise_lambda) + ")";
+  if (o.outlier_factor > 0) chosen += ", outliers";
+  if (o.smoothing_neighbors > 0) chosen += ", smoothing " + std::to_string(o.smoothing_neighbors);
+  char text[200];
+  std::snprintf(text, sizeof text, "noise estimate    level %.3g, outliers %.2g%% of %zu samples: %s",
+                e.level, 100.0 * e.outlier_fraction, e.probes,
+                chosen.empty() ? "clean, nothing done" : chosen.c_str() + 2);
+  return text;
+}
+
+std::vector<std::string> practical_part_report(const Result& r) {
+  const Statistics& s = r.stats;
+  const Options& o = r.options_used;
   std::vector<std::string> lines;
+  if (r.noise.measured) lines.push_back(noise_estimate_line(r));
   if (o.outlier_factor > 0)
     lines.push_back(line("outliers          %zu samples removed", s.outliers_removed));
   if (o.smoothing_neighbors > 0) {
@@ -76,8 +99,9 @@ std::vector<std::string> practical_part_report(const Statistics& s, const Option
   return lines;
 }
 
-void print_summary(const Result& r, const Options& o, const SurfaceTopology& t, std::FILE* out) {
+void print_summary(const Result& r, const SurfaceTopology& t, std::FILE* out) {
   const Statistics& s = r.stats;
+  const Options& o = r.options_used;
   std::fprintf(out, "samples           %zu (%zu duplicates merged)\n", s.samples,
                s.duplicates_merged);
   std::fprintf(out, "poles             %zu (%zu inner, %zu outer, %zu hidden; %zu thinned)\n",
@@ -92,7 +116,7 @@ void print_summary(const Result& r, const Options& o, const SurfaceTopology& t, 
   std::fprintf(out, "self-intersection %zu triangle pairs repaired (%zu left), %zu faces retriangulated\n",
                s.crust_self_intersections_found - s.crust_self_intersections_left,
                s.crust_self_intersections_left, s.crust_faces_retriangulated);
-  for (const std::string& l : practical_part_report(s, o)) std::fprintf(out, "%s\n", l.c_str());
+  for (const std::string& l : practical_part_report(r)) std::fprintf(out, "%s\n", l.c_str());
   if (o.locate_handles) {
     std::fprintf(out, "%s\n", handle_sites_line(r.handles).c_str());
     for (const std::string& l : handle_site_lines(r.handles, 10)) std::fprintf(out, "%s\n", l.c_str());

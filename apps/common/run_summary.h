@@ -13,7 +13,11 @@ namespace powercrust::app {
 
 // What each enabled practical part (§6-7, small handles) removed, one line
 // each, e.g. "noise test        812 poles discarded, 0 samples without poles".
-std::vector<std::string> practical_part_report(const Statistics& stats, const Options& options);
+// The options are those the run used (Result::options_used); first, when the
+// noise was measured (Options::noise_auto), the level and the choice, e.g.
+// "noise estimate    level 0.45, outliers 0% of 20000 samples: the test (lambda 0.2)".
+std::vector<std::string> practical_part_report(const Result& result);
+std::string noise_estimate_line(const Result& result);
 
 // How many loops the solid keeps and how thin the thinnest is, e.g.
 // "handles kept      2 bridges (thinnest 4.1 spacings), 2 tunnels (6.3)".
@@ -24,8 +28,7 @@ std::string handle_sites_line(const std::vector<HandleSite>& sites);
 std::vector<std::string> handle_site_lines(const std::vector<HandleSite>& sites, std::size_t limit);
 
 // The counts of a run and whether its crust bounds a solid, for people.
-void print_summary(const Result& result, const Options& options, const SurfaceTopology& topology,
-                   std::FILE* out);
+void print_summary(const Result& result, const SurfaceTopology& topology, std::FILE* out);
 
 // 0 when the crust bounds a valid solid: closed, oriented, 2-manifold and
 // with no crossing or touching triangle pairs left by the repair; else 2,

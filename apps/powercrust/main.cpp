@@ -48,7 +48,7 @@ void write_pictures(const Arguments& a, const powercrust::Result& result,
   content.title = "powercrust: " + a.input;
   content.extra_summary = {
       powercrust::app::practical_parts_group(
-          powercrust::app::practical_part_report(result.stats, a.options))};
+          powercrust::app::practical_part_report(result))};
   powercrust::app::write_report_outputs(a.report, result, solid, content);
 }
 
@@ -77,7 +77,7 @@ int run(const Arguments& a) {
   write_pictures(a, result, solid);
 
   const auto topology = powercrust::check_surface(result.crust.faces, result.crust.vertices.size());
-  if (!a.quiet) powercrust::app::print_summary(result, a.options, topology, stderr);
+  if (!a.quiet) powercrust::app::print_summary(result, topology, stderr);
   return powercrust::app::solid_exit_code("powercrust", topology, result.stats);
 }
 

@@ -82,7 +82,7 @@ scan2solid::CrustSummary crust_summary(const powercrust::Result& result,
   for (const auto& s : scans.report.scans) left_out.push_back(s.left_out);
   c.handles = scan2solid::handle_support(result.handles, scans.scans, left_out);
   c.handles_line = powercrust::app::handle_sites_line(result.handles);
-  c.removed = powercrust::app::practical_part_report(result.stats, options);
+  c.removed = powercrust::app::practical_part_report(result);
   c.samples = result.samples.size();
   c.components_removed = result.stats.components_removed;
   c.voids_filled = result.stats.voids_filled;
@@ -95,6 +95,10 @@ scan2solid::CrustSummary crust_summary(const powercrust::Result& result,
   c.faces = result.crust.faces.size();
   c.topology = powercrust::check_surface(result.crust.faces, result.crust.vertices.size());
   c.phase_seconds = result.stats.phase_seconds;
+  c.noise = result.noise;
+  c.noise_lambda = result.options_used.noise_lambda;
+  c.outlier_factor = result.options_used.outlier_factor;
+  c.smoothing_neighbors = result.options_used.smoothing_neighbors;
   return c;
 }
 

@@ -31,6 +31,10 @@ struct CrustSummary {
   std::string handles_line;            // "handles kept      ..." (run_summary.h)
   std::vector<HandleSupport> handles;  // thinnest first
   std::array<double, powercrust::kPhaseCount> phase_seconds{};
+  // Options::noise_auto: what was measured and the noise handling that ran.
+  powercrust::NoiseEstimate noise;
+  double noise_lambda = 0, outlier_factor = 0;
+  unsigned smoothing_neighbors = 0;
 };
 
 struct RunSummary {

@@ -110,6 +110,12 @@ void write_crust(std::ostream& out, const CrustSummary& c) {
       << ", \"bridges_cut\": " << c.bridges_cut
       << ", \"self_intersections_found\": " << c.self_intersections_found
       << ", \"self_intersections_left\": " << c.self_intersections_left << "},\n";
+  out << "  \"noise\": {\"measured\": " << (c.noise.measured ? "true" : "false")
+      << ", \"level\": " << number(c.noise.level)
+      << ", \"outlier_fraction\": " << number(c.noise.outlier_fraction)
+      << ", \"lambda\": " << number(c.noise_lambda)
+      << ", \"outlier_factor\": " << number(c.outlier_factor)
+      << ", \"smoothing_neighbors\": " << c.smoothing_neighbors << "},\n";
 }
 
 std::string point(const powercrust::Point& p) {

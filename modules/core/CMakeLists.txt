@@ -4,6 +4,9 @@ powercrust_module_library(core
   src/input_preparation.cpp
   src/outlier_removal.cpp
   src/noise_smoothing.cpp
+  src/noise_estimate.cpp
+  src/nearest_samples.cpp
+  src/local_quadric.cpp
   src/delaunay_poles.cpp
   src/pole_choice.cpp
   src/pole_thinning.cpp
@@ -30,8 +33,6 @@ powercrust_module_library(core
   src/reconstruct.cpp
 )
 target_link_libraries(powercrust_core PUBLIC Eigen3::Eigen PRIVATE powercrust_cgal)
-# jet_smooth_point_set fits its jets with Eigen.
-set_source_files_properties(src/noise_smoothing.cpp PROPERTIES COMPILE_DEFINITIONS CGAL_EIGEN3_ENABLED)
 # GUDHI (header-only, Debian libgudhi-dev, in the system include path)
 # counts the persistent loops of the labeled cells.
 find_path(GUDHI_INCLUDE_DIR gudhi/Persistent_cohomology.h REQUIRED)

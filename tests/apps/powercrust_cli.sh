@@ -31,6 +31,10 @@ awk 'BEGIN { srand(7); for (i = 0; i < 3000; i++) { z = 2*rand()-1; t = 6.283185
 { head -n 10 "$work/sphere.xyz"; echo "0.1 nan 0.3"; tail -n 100 "$work/sphere.xyz"; } >"$work/nan.xyz"
 printf 'hello world\nthis is not a point file\n' >"$work/words.xyz"
 head -c 3000 /dev/urandom >"$work/garbage.ply"
+# The sphere again with Gaussian noise of 0.06 (about a sample spacing).
+awk 'BEGIN { srand(8) } { for (k = 1; k <= 3; k++) { u = rand(); if (u < 1e-12) u = 1e-12;
+     $k += 0.06 * sqrt(-2 * log(u)) * cos(6.283185307 * rand()) } printf "%.9f %.9f %.9f\n", $1, $2, $3 }' \
+  "$work/sphere.xyz" >"$work/noisy.xyz"
 mkdir -p "$work/out"
 
 expect_failure missing-file "$work/nope.xyz" -o "$work/out/a.ply"
@@ -42,6 +46,7 @@ expect_failure bad-option "$work/sphere.xyz" -o "$work/out/a.ply" --deep-angle-c
 expect_failure unknown-option "$work/sphere.xyz" -o "$work/out/a.ply" --frobnicate
 expect_failure unknown-extension "$work/sphere.xyz" -o "$work/out/a.xyzw"
 expect_failure too-few-smoothing-neighbours "$work/sphere.xyz" -o "$work/out/a.ply" --smooth 3
+expect_failure bad-noise-value "$work/sphere.xyz" -o "$work/out/a.ply" --noise=loud
 expect_failure negative-outlier-factor "$work/sphere.xyz" -o "$work/out/a.ply" --outliers -1
 expect_failure missing-output-dir "$work/sphere.xyz" -o "$work/out/no/such/dir/a.ply"
 
@@ -66,6 +71,20 @@ if "$app" "$work/sphere.xyz" -o "$work/out/noisy.ply" --noise 2>"$work/stderr" &
   echo "ok   noise: outliers, smoothing and the skinnyness test reported"
 else
   echo "FAIL noise"; cat "$work/stderr"; failures=$((failures + 1))
+fi
+# The default, --noise auto: measured, nothing done on the clean sphere,
+# smoothing and the test on the noisy one; --noise 0 measures nothing.
+if "$app" "$work/sphere.xyz" -o "$work/out/auto.ply" 2>"$work/stderr" &&
+   grep -q '^noise estimate .*clean, nothing done' "$work/stderr" &&
+   ! grep -q '^noise test ' "$work/stderr" &&
+   "$app" "$work/noisy.xyz" -o "$work/out/auto.ply" 2>"$work/stderr" &&
+   grep -q '^noise estimate .*the test (lambda 0.2).*smoothing' "$work/stderr" &&
+   grep -q '^smoothing .* samples moved' "$work/stderr" &&
+   "$app" "$work/noisy.xyz" -o "$work/out/auto.ply" --noise 0 2>"$work/stderr" &&
+   ! grep -q '^noise ' "$work/stderr"; then
+  echo "ok   noise auto: nothing on clean samples, smoothing on noisy ones; --noise 0: off"
+else
+  echo "FAIL noise auto"; cat "$work/stderr"; failures=$((failures + 1))
 fi
 # --sharp: the noise test and the same-label pass report, nothing is smoothed.
 if "$app" "$work/sphere.xyz" -o "$work/out/sharp.ply" --sharp 2>"$work/stderr" &&

@@ -4,6 +4,7 @@ powercrust_add_test(core_tests
   test_poles.cpp
   test_degenerate_input.cpp
   test_practical_parts.cpp
+  test_noise_estimate.cpp
   test_pole_thinning.cpp
   test_small_handle_removal.cpp
   test_handle_locations.cpp

@@ -17,20 +17,6 @@
 namespace powercrust::test {
 namespace {
 
-std::vector<Point> with_noise(std::vector<Point> pts, double sigma, double outlier_fraction,
-                              unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> g(0, sigma);
-  Eigen::AlignedBox3d box;
-  for (const Point& p : pts) box.extend(p);
-  for (Point& p : pts) p += Point(g(rng), g(rng), g(rng));
-  std::uniform_real_distribution<double> u(0, 1);
-  const std::size_t outliers = std::size_t(outlier_fraction * double(pts.size()));
-  for (std::size_t i = 0; i < outliers; ++i)
-    pts.push_back(box.min() + Point(u(rng), u(rng), u(rng)).cwiseProduct(box.sizes()));
-  return pts;
-}
-
 struct NoiseCase {
   Shape (*shape)();
   double sigma;      // fraction of the diagonal
@@ -57,7 +43,9 @@ TEST_P(NoisyShape, NoiseHandlingKeepsASolidNearTheSurface) {
   EXPECT_EQ(t.genus(), shape.genus);
   const double with_handling = hausdorff(r.crust, reference, 50000);
   EXPECT_LT(with_handling, c.tolerance * diag);
-  const Result plain = reconstruct(pts);
+  Options paper;
+  paper.noise_auto = false;
+  const Result plain = reconstruct(pts, paper);
   const double without = hausdorff(plain.crust, reference, 50000);
   EXPECT_LT(with_handling, without);
   if (c.outliers > 0) {
@@ -279,6 +267,7 @@ TEST(Simplification, NoisyAndCleanSamplesGiveTheSameSimplifiedAxis) {
   const auto noisy = with_noise(shape.sample(20000, Density::Uniform, 22), 0.002 * diag, 0.0, 5);
   Options paper;
   paper.pole_thinning = 0;
+  paper.noise_auto = false;
   const std::size_t unsimplified = reconstruct(noisy, paper).power_shape.triangles.size();
   Options o;
   enable_noise_handling(o);

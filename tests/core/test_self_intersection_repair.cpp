@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The repair of the written crust where the extracted power crust crosses
-// itself: a noisy sphere at the defaults makes crossing and touching
-// triangles (rounded power vertices, welded clusters, float coordinates).
+// itself: a noisy sphere at the defaults without noise handling (which
+// would smooth it) makes crossing and touching triangles (rounded power
+// vertices, welded clusters, float coordinates).
 #include <random>
 
 #include <gtest/gtest.h>
@@ -26,6 +27,13 @@ std::vector<Point> noisy_sphere(double sigma_of_diagonal, unsigned seed) {
   return pts;
 }
 
+// The defaults, but the noise left in: these tests need the crust it makes.
+Options unsmoothed() {
+  Options o;
+  o.noise_auto = false;
+  return o;
+}
+
 bool float_representable(const Point& p) {
   return p.cast<float>().cast<double>() == p;
 }
@@ -42,13 +50,13 @@ std::size_t near_pairs(const Crust& crust, double of_diagonal) {
 
 TEST(SelfIntersectionRepair, NoisySphereLosesAllCrossingsAndKeepsItsTopology) {
   const std::vector<Point> pts = noisy_sphere(0.01, 4321);
-  Options raw;
+  Options raw = unsmoothed();
   raw.repair_self_intersections = false;
   const Result before = reconstruct(pts, raw);
   ASSERT_GT(self_intersections(before.crust).pairs, 0u)
       << "the input must make crossings for this test to mean anything";
 
-  const Result r = reconstruct(pts);
+  const Result r = reconstruct(pts, unsmoothed());
   const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
   EXPECT_TRUE(t.closed_oriented_manifold());
   // What the float formats write is what was checked and repaired.

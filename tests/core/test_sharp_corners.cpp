@@ -9,10 +9,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "powercrust/reconstruct.h"
 #include "powercrust/surface_check.h"
+#include "shapes.h"
 #include "sharp_shapes.h"
 #include "surface_distance.h"
 
@@ -54,6 +56,31 @@ TEST(SharpCorners, CubeEdgesAndCornersComeCloser) {
 
 TEST(SharpCorners, ConvexAndConcaveEdgesOfACylinderOnACube) {
   expect_sharper("cylinder on cube 20k", sampled_cylinder_on_cube(20000, 2));
+}
+
+// --sharp with the default noise handling on a noisy cube: the estimate
+// finds the noise and adds nothing the edges would lose (no smoothing); the
+// test and the same-label pass keep the crust at the edges.
+TEST(SharpCorners, NoisyCubeKeepsItsEdgesUnderTheDefaultNoiseHandling) {
+  SharpShape cube = sampled_cube(20000, 4);
+  cube.samples = with_noise(cube.samples, 0.002 * 2 * std::sqrt(3.0), 0.0, 5);
+  Options o;  // noise_auto, as the apps' default
+  o.noise_lambda = 0.1;  // as the apps' --sharp
+  o.sharp_corners = true;
+  const Result r = reconstruct(cube.samples, o);
+  const DistanceStats d = distances(cube.edge_points, MeshDistance(triangulate(r.crust)));
+  const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
+  const Result rounded = reconstruct(cube.samples);  // the defaults, without --sharp
+  const DistanceStats plain = distances(cube.edge_points, MeshDistance(triangulate(rounded.crust)));
+  std::printf("  noisy cube 20k, level %.3f, smoothing %u: edge -> crust mean %.3f, worst %.3f "
+              "spacings (without --sharp %.3f, %.3f)\n",
+              r.noise.level, r.options_used.smoothing_neighbors, d.mean / cube.spacing(),
+              d.max / cube.spacing(), plain.mean / cube.spacing(), plain.max / cube.spacing());
+  EXPECT_GT(r.noise.level, 0.1);
+  EXPECT_EQ(r.options_used.smoothing_neighbors, 0u);
+  EXPECT_TRUE(t.closed_oriented_manifold());
+  EXPECT_EQ(t.genus(), 0);
+  EXPECT_LT(d.mean, 0.5 * cube.spacing());
 }
 
 // --sharp on a clean shape without edges: every sample's poles get opposite

@@ -145,6 +145,7 @@ TEST(TriangleIntersections, NoisyCrustAsWrittenMatchesCgalAndTheFocusIsASubset) 
   std::normal_distribution<double> g(0, 0.01 * 2 * std::sqrt(3.0));
   for (Point& p : pts) p += Point(g(rng), g(rng), g(rng));
   Options raw;
+  raw.noise_auto = false;  // the crossings of the unsmoothed noise are the point
   raw.repair_self_intersections = false;
   TriangleMesh mesh = triangulate(reconstruct(pts, raw).crust);
   for (Point& v : mesh.vertices) v = v.cast<float>().cast<double>();

@@ -38,10 +38,13 @@ std::vector<Point> junk(std::size_t n) {
 }
 
 // The crust of a cloud as a comparable summary.
+// points: the input points taken; samples: those the crust used (without
+// the outliers that the default noise handling removes).
 struct Outcome {
-  std::size_t samples = 0, vertices = 0, faces = 0;
+  std::size_t points = 0, samples = 0, vertices = 0, faces = 0;
   bool operator==(const Outcome& o) const {
-    return samples == o.samples && vertices == o.vertices && faces == o.faces;
+    return points == o.points && samples == o.samples && vertices == o.vertices &&
+           faces == o.faces;
   }
 };
 
@@ -50,7 +53,7 @@ Outcome outcome(const pcl::PowerCrust<pcl::PointXYZ>& pc, const pcl::PolygonMesh
   if (!pc.getResult()) return {};
   EXPECT_TRUE(topology(mesh).closed_oriented_manifold());
   const Result& r = *pc.getResult();
-  return {r.samples.size(), r.crust.vertices.size(), r.crust.faces.size()};
+  return {r.stats.input_points, r.samples.size(), r.crust.vertices.size(), r.crust.faces.size()};
 }
 
 Outcome reconstruct(Cloud::ConstPtr cloud, pcl::IndicesPtr indices = nullptr) {
@@ -73,7 +76,24 @@ TEST(pcl_power_crust_input, IndicesSelectTheSphereAmongJunk) {
   const Outcome alone = reconstruct(make_cloud_ptr<pcl::PointXYZ>(sphere()));
   EXPECT_EQ(alone.samples, sphere().size());
   EXPECT_EQ(reconstruct(cloud, indices), alone);
-  EXPECT_EQ(reconstruct(cloud).samples, points.size()) << "without indices all points count";
+  const Outcome all = reconstruct(cloud);
+  EXPECT_EQ(all.points, points.size()) << "without indices all points count";
+  EXPECT_EQ(all.samples, sphere().size()) << "the junk is far from every surface: outliers";
+}
+
+TEST(pcl_power_crust_input, NoiseAutoOffTakesTheCloudAsItIs) {
+  std::vector<Point> points = sphere();
+  const std::vector<Point> far = junk(40);
+  points.insert(points.end(), far.begin(), far.end());
+  pcl::PowerCrust<pcl::PointXYZ> pc;
+  EXPECT_TRUE(pc.getNoiseAuto());
+  pc.setNoiseAuto(false);
+  pc.setInputCloud(make_cloud_ptr<pcl::PointXYZ>(points));
+  pcl::PolygonMesh mesh;
+  pc.reconstruct(mesh);
+  ASSERT_NE(pc.getResult(), nullptr) << pc.getLastError();
+  EXPECT_FALSE(pc.getResult()->noise.measured);
+  EXPECT_EQ(pc.getResult()->samples.size(), points.size());
 }
 
 TEST(pcl_power_crust_input, IndicesSelectingHalfTheSphere) {
@@ -86,7 +106,7 @@ TEST(pcl_power_crust_input, IndicesSelectingHalfTheSphere) {
     upper.push_back(sphere()[i]);
   }
   const Outcome half = reconstruct(cloud, indices);
-  EXPECT_EQ(half.samples, indices->size());
+  EXPECT_EQ(half.points, indices->size());
   EXPECT_EQ(half, reconstruct(make_cloud_ptr<pcl::PointXYZ>(upper)));
 }
 

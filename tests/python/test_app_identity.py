@@ -26,6 +26,7 @@ def summary_numbers(stderr):
 @pytest.mark.parametrize("app_args, keywords", [
     ([], {}),
     (["--noise", "--holes=3"], {"noise": True, "holes": 3}),
+    (["--noise=0"], {"noise": 0}),
     (["--offset", "0.02", "--handles=0"], {"offset": 0.02, "handles": 0}),
 ])
 def test_same_files_and_numbers_as_the_app(tmp_path, app_args, keywords):

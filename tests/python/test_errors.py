@@ -46,7 +46,8 @@ def test_out_of_range_value_gives_the_library_message(sphere_points):
 
 
 def test_wrong_value_types(sphere_points):
-    assert "noise must be a number" in raises(sphere_points, noise="high")
+    assert "noise must be 'auto', a number or a bool" in raises(sphere_points, noise="high")
+    assert "noise must be a number" in raises(sphere_points, noise=[1])
     assert "threads must be a whole number" in raises(sphere_points, threads=-1)
     assert "progress must be a callable" in raises(sphere_points, progress=3)
 

@@ -97,3 +97,7 @@ def test_keywords_reach_the_options(torus_points):
     noisy = powercrust.reconstruct(torus_points, noise=True, threads=1)
     assert 0.99 * len(torus_points) < noisy.stats["samples_smoothed"] <= len(torus_points)
     assert noisy.genus == 1
+    # The default measures the clean torus and leaves it as it is.
+    assert plain.stats["noise_measured"] and plain.stats["noise_level"] < 0.1
+    assert plain.stats["noise_lambda_used"] == 0 and plain.stats["smoothing_neighbors_used"] == 0
+    assert not noisy.stats["noise_measured"]

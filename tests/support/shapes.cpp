@@ -175,6 +175,20 @@ Shape bumpy() {
           [] { return radial_reference(Bumps{}, 600, 1200); }};
 }
 
+std::vector<Point> with_noise(std::vector<Point> pts, double sigma, double outlier_fraction,
+                              unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0, sigma);
+  Eigen::AlignedBox3d box;
+  for (const Point& p : pts) box.extend(p);
+  for (Point& p : pts) p += Point(g(rng), g(rng), g(rng));
+  std::uniform_real_distribution<double> u(0, 1);
+  const std::size_t outliers = std::size_t(outlier_fraction * double(pts.size()));
+  for (std::size_t i = 0; i < outliers; ++i)
+    pts.push_back(box.min() + Point(u(rng), u(rng), u(rng)).cwiseProduct(box.sizes()));
+  return pts;
+}
+
 double bbox_diagonal(const std::vector<Point>& points) {
   Eigen::AlignedBox3d box;
   for (const Point& p : points) box.extend(p);

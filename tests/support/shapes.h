@@ -33,4 +33,9 @@ Shape bumpy();      // unit sphere with twelve smooth bumps of height 0.15
 
 double bbox_diagonal(const std::vector<Point>& points);
 
+// Gaussian noise of deviation sigma on every coordinate, then
+// outlier_fraction x pts.size() points uniform in the samples' bounding box.
+std::vector<Point> with_noise(std::vector<Point> pts, double sigma, double outlier_fraction,
+                              unsigned seed);
+
 }  // namespace powercrust::test

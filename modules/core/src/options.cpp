@@ -48,8 +48,9 @@ void validate(const Options& o) {
 }
 
 void enable_noise_handling(Options& o, double lambda) {
+  o.noise_auto = false;
   o.noise_lambda = lambda;
-  o.outlier_factor = 4.0;
+  o.outlier_factor = kNoiseOutlierFactor;
   o.smoothing_neighbors = 48;
   o.smoothing_rounds = 2;
 }

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The pipeline of §5, one step per file:
-//   input_preparation (+ outlier_removal, noise_smoothing) -> delaunay_poles (+ pole_thinning) -> power_diagram
+//   input_preparation (+ noise_estimate, outlier_removal, noise_smoothing) -> delaunay_poles (+ pole_thinning) -> power_diagram
 //   -> labeling (+ label_settling, small_handle_removal, thin_handle_removal, stray_pieces)
 //   -> [sharp_corners, offset_surface, medial_axis_simplification: a new power diagram]
 //   -> crust_extraction (+ intentional_holes, crust_cleanup) -> power_shape
@@ -15,6 +15,7 @@
 #include "internal/intentional_holes.h"
 #include "internal/label_settling.h"
 #include "internal/labeling.h"
+#include "internal/noise_estimate.h"
 #include "internal/pole_set.h"
 #include "internal/power_diagram.h"
 #include "internal/power_shape.h"
@@ -269,13 +270,22 @@ Result reconstruct(const std::vector<Point>& points, const Options& options,
   report(Phase::Preparing, 0.0);
   internal::PreparedSamples prepared = internal::prepare_samples(points);
   r.stats.input_points = points.size();
+  r.options_used = options;
+  if (options.noise_auto) {
+    const auto start = std::chrono::steady_clock::now();
+    r.noise = internal::estimate_noise(prepared.samples);
+    r.options_used = internal::choose_noise_handling(options, r.noise);
+    r.stats.noise_estimate_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
   report(Phase::Preparing, 1.0);
-  internal::denoise_samples(prepared, options, r.stats, report);
+  const Options& used = r.options_used;
+  internal::denoise_samples(prepared, used, r.stats, report);
   r.stats.samples = prepared.samples.size();
   r.stats.duplicates_merged = prepared.duplicates;
 
   const internal::PoleSet poles =
-      internal::compute_poles(prepared.samples, prepared.bounds, options, report);
+      internal::compute_poles(prepared.samples, prepared.bounds, used, report);
   r.stats.delaunay_cells = poles.delaunay_cells;
   internal::PowerDiagram diagram =
       internal::compute_power_diagram(poles.centers, poles.radii, report);
@@ -284,22 +294,22 @@ Result reconstruct(const std::vector<Point>& points, const Options& options,
   const ProgressCallback fig8 = [&report](Phase phase, double fraction) {
     report(phase, 0.5 * fraction);
   };
-  auto labels = label(prepared.samples, poles, diagram, options, r, fig8);
-  remove_first_handles(poles, diagram, options, labels, r, report);
-  remove_pieces(poles, diagram, prepared.bounds.center(), options, labels, r, report);
+  auto labels = label(prepared.samples, poles, diagram, used, r, fig8);
+  remove_first_handles(poles, diagram, used, labels, r, report);
+  remove_pieces(poles, diagram, prepared.bounds.center(), used, labels, r, report);
   report(Phase::Labeling, 1.0);
 
   FinalBalls balls = all_balls(poles, labels);
-  if (refines(options)) {
+  if (refines(used)) {
     report(Phase::Refinement, 0.0);
-    balls = refine_balls(poles, prepared.samples, diagram, labels, options, r.stats);
+    balls = refine_balls(poles, prepared.samples, diagram, labels, used, r.stats);
     // Its reports inside Refinement (never 0 or 1, which time the phase),
     // so that a cancel stops this diagram too.
     diagram = internal::compute_power_diagram(
         balls.centers, balls.radii,
         [&](Phase, double f) { report(Phase::Refinement, 0.1 + 0.8 * f); });
     if (r.stats.poles_same_side > 0)
-      remove_new_handles(poles, diagram, options, balls, labels, r);
+      remove_new_handles(poles, diagram, used, balls, labels, r);
     report(Phase::Refinement, 1.0);
   }
   r.stats.power_cells = diagram.finite_cells;
@@ -308,13 +318,13 @@ Result reconstruct(const std::vector<Point>& points, const Options& options,
     throw Error(r.stats.inner_poles == 0
                     ? "no pole was labeled inner: the points enclose no volume"
                     : "the sharp-corner pass, offset or simplification removed every inner ball");
-  if (options.locate_handles) locate_handles(poles, diagram, balls, r);
+  if (used.locate_handles) locate_handles(poles, diagram, balls, r);
 
-  r.crust = internal::extract_crust(diagram, balls.labels, hole_filter(poles, balls, options),
+  r.crust = internal::extract_crust(diagram, balls.labels, hole_filter(poles, balls, used),
                                     r.stats.degenerate_faces_dropped, r.stats.faces_omitted_holes,
                                     report);
-  clean_crust(options.weld_tolerance * prepared.bounds.diagonal().norm(),
-              options.repair_self_intersections, r, report);
+  clean_crust(used.weld_tolerance * prepared.bounds.diagonal().norm(),
+              used.repair_self_intersections, r, report);
   r.power_shape = internal::extract_power_shape(diagram, balls.labels, report);
   map_balls_to_poles(balls, r);
   r.samples = std::move(prepared.samples);

@@ -62,9 +62,15 @@ def _set_field(options, name, value):
 def _options(noise, sharp, holes, offset, simplify, handles, threads, fields):
     """The app's option logic (apps/common/options_cli.cpp) on keywords."""
     o = Options()
-    lam = _optional_value("noise", noise, _DEFAULT_NOISE_LAMBDA)
-    if lam > 0:
-        o.enable_noise_handling(lam)  # the test plus outliers 4, smoothing 48
+    lam = 0.0
+    if isinstance(noise, str):
+        if noise != "auto":
+            raise Error(f"noise must be 'auto', a number or a bool, got {noise!r}")
+    else:  # the caller's choice: no estimate
+        lam = _optional_value("noise", noise, _DEFAULT_NOISE_LAMBDA)
+        o.noise_auto = False
+        if lam > 0:
+            o.enable_noise_handling(lam)  # the test plus outliers 4, smoothing 48
     if sharp:
         o.sharp_corners = True
         if lam == 0:
@@ -84,15 +90,18 @@ def _options(noise, sharp, holes, offset, simplify, handles, threads, fields):
     return o
 
 
-def reconstruct(points, *, noise=None, sharp=False, holes=None, offset=0.0, simplify=None,
+def reconstruct(points, *, noise="auto", sharp=False, holes=None, offset=0.0, simplify=None,
                 handles=_DEFAULT_HANDLE_FACTOR, threads=0, progress=None, **fields):
     """The power crust of surface samples: a closed solid and its medial axis.
 
     points: any (n, 3) array of numbers; float32 or float64 in C or Fortran
         order is read in place (one copy, into the library's vector).
-    noise: None (off), True (lambda 0.2) or lambda: the §6.1 test, plus
-        outlier removal (factor 4) and smoothing (48 neighbours), as the
-        apps' --noise.
+    noise: "auto" (measured from the points: nothing on clean ones, else
+        the test, outlier removal and smoothing as the level calls for;
+        Result.stats["noise_level"] and the *_used entries say what ran),
+        None or False (off), True (lambda 0.2) or lambda: the §6.1 test,
+        plus outlier removal (factor 4) and smoothing (48 neighbours), as
+        the apps' --noise.
     sharp: §6.2 sharp corners (lambda 0.1 unless noise is given), --sharp.
     holes: None, True (factor 4) or a factor: §7.1 intentional holes.
     offset: §7.2 offset surface at this signed distance (negative inward).

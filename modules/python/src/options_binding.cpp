@@ -20,6 +20,8 @@ void bind_options(py::module_& m) {
                      "Deep intersection of polar balls: -cos(alpha) above this, [0, 1).")
       .def_readwrite("pole_thinning", &Options::pole_thinning,
                      "Drop balls a larger one stands in for, [0, 1]; 0 keeps all.")
+      .def_readwrite("noise_auto", &Options::noise_auto,
+                     "Measure the noise and add the handling it calls for (Result.noise).")
       .def_readwrite("noise_lambda", &Options::noise_lambda, "§6.1 skinnyness test lambda; 0 off.")
       .def_readwrite("outlier_factor", &Options::outlier_factor, "Outlier removal factor; 0 off.")
       .def_readwrite("smoothing_neighbors", &Options::smoothing_neighbors,
@@ -49,7 +51,7 @@ void bind_options(py::module_& m) {
       .def("validate", [](const Options& o) { validate(o); },
            "Raises powercrust.Error naming the first field out of its range.")
       .def("enable_noise_handling", &enable_noise_handling, py::arg("lam") = 0.2,
-           "The measured noise handling: the test with lambda, outliers 4, smoothing 48.");
+           "The measured noise handling: the test with lambda, outliers 4, smoothing 48; noise_auto off.");
 }
 
 }  // namespace powercrust::python

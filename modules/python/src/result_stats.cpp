@@ -13,7 +13,8 @@ py::dict ResultObject::stats() const {
 #define POWERCRUST_STAT(name) d[#name] = s.name;
   POWERCRUST_STAT(input_points) POWERCRUST_STAT(samples) POWERCRUST_STAT(duplicates_merged)
   POWERCRUST_STAT(outliers_removed) POWERCRUST_STAT(samples_smoothed)
-  POWERCRUST_STAT(mean_smoothing_shift) POWERCRUST_STAT(delaunay_cells) POWERCRUST_STAT(poles)
+  POWERCRUST_STAT(mean_smoothing_shift) POWERCRUST_STAT(noise_estimate_seconds)
+  POWERCRUST_STAT(delaunay_cells) POWERCRUST_STAT(poles)
   POWERCRUST_STAT(hidden_poles) POWERCRUST_STAT(inner_poles) POWERCRUST_STAT(outer_poles)
   POWERCRUST_STAT(power_cells) POWERCRUST_STAT(poles_discarded_noise)
   POWERCRUST_STAT(samples_without_poles) POWERCRUST_STAT(poles_same_side)
@@ -28,6 +29,13 @@ py::dict ResultObject::stats() const {
   POWERCRUST_STAT(power_shape_vertices)
   POWERCRUST_STAT(power_shape_triangles) POWERCRUST_STAT(power_shape_edges)
 #undef POWERCRUST_STAT
+  // Options::noise_auto: what was measured and what ran.
+  d["noise_measured"] = r_->noise.measured;
+  d["noise_level"] = r_->noise.level;
+  d["outlier_fraction"] = r_->noise.outlier_fraction;
+  d["noise_lambda_used"] = r_->options_used.noise_lambda;
+  d["outlier_factor_used"] = r_->options_used.outlier_factor;
+  d["smoothing_neighbors_used"] = r_->options_used.smoothing_neighbors;
   return d;
 }
 

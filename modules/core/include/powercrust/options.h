@@ -41,6 +41,33 @@ struct Options {
   // closer to s than that bound is discarded. 0 = off. Range [0, 1).
   double noise_lambda = 0.0;
 
+  // Noise handling chosen from the data (not in the paper). When true, the
+  // samples are measured before the Delaunay triangulation (Result::noise,
+  // noise_estimate.cpp), on 4000 of them spread over the input order:
+  // - the noise level: the median of the RMS residual of a degree-2 surface
+  //   fitted to a sample and its 24 nearest, over its nearest-neighbour
+  //   distance (curvature is fitted away, noise across the surface is not);
+  // - the outlier fraction: those whose RMS distance to their 24 nearest
+  //   exceeds kNoiseOutlierFactor times the average spacing.
+  // Measured on 20k samples of eight shapes: clean (uniform or 10:1 in
+  // density) below 0.01; Gaussian noise of 0.2% of the diagonal 0.39-0.49,
+  // of 1% 0.97-1.06; 1% outliers in the box 0.3-0.5% outliers. Real scans:
+  // the bunny's merged scans 0.17, the Happy Buddha's 0.42, the Berger et
+  // al. scans 0.18-0.44 with 0-0.006% outliers. The choice adds to the
+  // fields below what they leave at 0:
+  // - level below 0.1 and no outlier: nothing, the output is the one of
+  //   noise_auto false (clean data keeps the accuracy of its sharp edges);
+  // - outliers: outlier_factor kNoiseOutlierFactor;
+  // - level 0.1 or more: the skinnyness test, noise_lambda 0.2;
+  // - level 0.7 or more, or outliers above 0.05% on a noisy sample:
+  //   smoothing with 48 x level neighbours (32 to 96), not with
+  //   sharp_corners. Smoothing below that level measured worse on the real
+  //   scans (Happy Buddha genus 159 instead of 22, Berger daratech 27
+  //   instead of 6), and the test alone keeps 0.2% noise within 0.7% of the
+  //   surface on smooth 20k shapes.
+  // Result::options_used says what ran. false = the fields below as given.
+  bool noise_auto = true;
+
   // Noisy scans, before the Delaunay triangulation (not in the paper). The
   // skinnyness test handles noise up to about the sample spacing; beyond it
   // (measured: 20k bumpy sphere and torus with Gaussian noise of 1% of the
@@ -53,9 +80,10 @@ struct Options {
   // points far from every surface; those near one are left to smoothing.
   double outlier_factor = 0.0;
   // smoothing_neighbors > 0: each sample is moved onto the degree-2 jet
-  // surface fitted to its smoothing_neighbors nearest samples
-  // (CGAL::jet_smooth_point_set), smoothing_rounds times. Rounds sharp
-  // edges: not for clean data. 0 = off; else 6 to 1000 and 1 to 20 rounds.
+  // surface fitted to it and its smoothing_neighbors - 1 nearest samples
+  // (as CGAL::jet_smooth_point_set, on all cores: noise_smoothing.cpp),
+  // smoothing_rounds times. Rounds sharp edges: not for clean
+  // data. 0 = off; else 6 to 1000 and 1 to 20 rounds.
   unsigned smoothing_neighbors = 0;
   unsigned smoothing_rounds = 2;
 
@@ -188,8 +216,13 @@ struct Options {
   unsigned threads = 0;
 };
 
+// outlier_factor of the noise handling, and the limit of the outlier
+// fraction that noise_auto measures.
+constexpr double kNoiseOutlierFactor = 4.0;
+
 // Noise handling for noisy scans, as measured (see outlier_factor): the
-// skinnyness test with lambda, outlier_factor 4, smoothing_neighbors 48.
+// skinnyness test with lambda, outlier_factor 4, smoothing_neighbors 48;
+// noise_auto off (the caller knows the data is noisy).
 // The apps' --noise and pcl::PowerCrust::setNoiseHandling set this.
 void enable_noise_handling(Options& options, double lambda = 0.2);
 

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // Point::cross, used by every client
 
+#include "powercrust/options.h"
 #include "powercrust/polygons.h"
 
 namespace powercrust {
@@ -88,6 +89,7 @@ struct Statistics {
   std::size_t outliers_removed = 0;     // Options::outlier_factor
   std::size_t samples_smoothed = 0;    // Options::smoothing_neighbors
   double mean_smoothing_shift = 0;     // mean distance a sample moved
+  double noise_estimate_seconds = 0;   // Options::noise_auto, within Phase::Preparing
   std::size_t delaunay_cells = 0;
   std::size_t poles = 0;
   std::size_t hidden_poles = 0;
@@ -134,6 +136,15 @@ struct Statistics {
   std::array<double, 9> phase_seconds{};  // indexed by Phase
 };
 
+// Options::noise_auto: the samples' noise as measured before the Delaunay
+// triangulation (the definitions are at Options::noise_auto).
+struct NoiseEstimate {
+  bool measured = false;        // false: noise_auto off, or too few samples
+  std::size_t probes = 0;       // samples measured
+  double level = 0;             // residual over nearest-neighbour distance
+  double outlier_fraction = 0;  // of the probes
+};
+
 struct Result {
   // The samples used: the input without exact duplicates (and without
   // outliers, smoothed, when asked), in input order of first appearance;
@@ -156,6 +167,10 @@ struct Result {
   Crust crust;
   PowerShape power_shape;
   Statistics stats;
+  NoiseEstimate noise;
+  // The options the reconstruction ran with: those given, with the noise
+  // handling that Options::noise_auto chose.
+  Options options_used;
 };
 
 }  // namespace powercrust

@@ -62,9 +62,15 @@ class PowerCrust : public pcl::SurfaceReconstruction<PointInT> {
   double getPoleThinning() const { return options_.pole_thinning; }
   // The practical parts of §6-7 and small handles; each field is
   // documented in powercrust/options.h. 0 (false) turns a part off.
+  // Options::noise_auto (the default): the noise handling is measured from
+  // the cloud and added to the fields below; false = those fields exactly.
+  // What was measured and what ran: getResult()->noise, ->options_used.
+  void setNoiseAuto(bool automatic) { options_.noise_auto = automatic; }
+  bool getNoiseAuto() const { return options_.noise_auto; }
   void setNoiseLambda(double lambda) { options_.noise_lambda = lambda; }
   double getNoiseLambda() const { return options_.noise_lambda; }
-  // powercrust::enable_noise_handling: the test, outlier removal, smoothing.
+  // powercrust::enable_noise_handling: the test, outlier removal, smoothing
+  // (and no estimate: the noise level is the caller's).
   void setNoiseHandling(double lambda = 0.2) { enable_noise_handling(options_, lambda); }
   void setOutlierFactor(double factor) { options_.outlier_factor = factor; }
   double getOutlierFactor() const { return options_.outlier_factor; }

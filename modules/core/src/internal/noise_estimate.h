@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Options::noise_auto: how noisy the samples are, measured from the samples
+// themselves before the Delaunay triangulation, and the noise handling that
+// measure calls for.
+#include "powercrust/options.h"
+#include "powercrust/result.h"
+
+namespace powercrust::internal {
+
+// Measures the noise level and the outlier fraction (Statistics::NoiseEstimate)
+// on up to kNoiseProbes samples spread evenly over the input order.
+NoiseEstimate estimate_noise(const std::vector<Point>& samples);
+
+// The options the reconstruction runs with: `given` where noise_auto is off
+// or the estimate finds clean samples (so that clean input gives the same
+// output as noise handling off), else `given` with the handling the
+// estimate calls for added to it.
+Options choose_noise_handling(const Options& given, const NoiseEstimate& estimate);
+
+}  // namespace powercrust::internal

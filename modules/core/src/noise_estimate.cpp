@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "internal/noise_estimate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "internal/local_quadric.h"
+#include "internal/nearest_samples.h"
+#include "internal/parallel_blocks.h"
+
+namespace powercrust::internal {
+namespace {
+
+// 24 neighbours (as the outlier test, outlier_removal.cpp): a disc wide
+// enough that a degree-2 fit (6 coefficients) has 19 residual degrees of
+// freedom, small enough to stay on one side of a thin part.
+constexpr unsigned kNeighbours = 24;
+// The median over this many probes lies within a few percent of the median
+// over all samples (measured: 20k shapes, 4000 probes against all 20000);
+// more would cost more than a tenth of a clean reconstruction at 20k.
+constexpr std::size_t kNoiseProbes = 4000;
+
+// The choice, from the levels measured (Options::noise_auto): clean shapes
+// stay below 0.01 and real scans start at 0.17 (the bunny's merged scans).
+constexpr double kCleanLevel = 0.1;
+constexpr double kNoiseLambda = 0.2;
+// Smoothing only from here: the Berger et al. scans (0.18-0.44) came out
+// with the genus of the unsmoothed crust under the skinnyness test alone,
+// and up to four times that after jet smoothing (daratech 6, and 27 with 48
+// neighbours, 16 with 12); noise of 1% of the diagonal (0.97-1.06) needs it
+// (20k shapes: Hausdorff 3.5-6.8% of the diagonal without, 0.8-2.2% with).
+constexpr double kSmoothingLevel = 0.7;
+// Or from here on noisy samples with outliers: the removal takes those far
+// from the surface, and those near it stand out of the crust as spikes
+// unless smoothed onto it (20k bumpy sphere, noise 0.2% and 1% outliers:
+// Hausdorff 3.7% of the diagonal with the test alone). 1% outliers in the
+// box measure 0.3-0.5%; the Berger scans 0-0.006%.
+constexpr double kSmoothingOutliers = 5e-4;
+
+// 48 neighbours, as measured at level 1; more noise, more neighbours.
+unsigned smoothing_neighbours(double level) {
+  return static_cast<unsigned>(std::lround(std::clamp(48.0 * level, 32.0, 96.0)));
+}
+
+struct Probe {
+  double ratio = 0;          // quadric-fit residual / nearest-neighbour distance
+  double mean_distance = 0;  // to the 24 nearest (compute_average_spacing)
+  double rms_distance = 0;   // to the 24 nearest (remove_outliers)
+};
+
+Probe measure(const NearestSamples& nearest, const std::vector<Point>& samples, std::size_t i) {
+  const std::vector<Index> nb = nearest.of(i, kNeighbours + 1);
+  Probe probe;
+  if (nb.size() < kNeighbours + 1) return probe;
+  double sum = 0, sum2 = 0;
+  for (std::size_t k = 1; k < nb.size(); ++k) {
+    const double d2 = (samples[nb[k]] - samples[i]).squaredNorm();
+    sum += std::sqrt(d2);
+    sum2 += d2;
+  }
+  probe.mean_distance = sum / kNeighbours;
+  probe.rms_distance = std::sqrt(sum2 / kNeighbours);
+  const double nearest_distance = (samples[nb[1]] - samples[i]).norm();
+  const LocalQuadric q = fit_quadric(samples, nb);
+  if (q.valid && nearest_distance > 0) probe.ratio = q.rms_residual / nearest_distance;
+  return probe;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  const auto mid = v.begin() + std::ptrdiff_t(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+}  // namespace
+
+NoiseEstimate estimate_noise(const std::vector<Point>& samples) {
+  NoiseEstimate e;
+  if (samples.size() <= kNeighbours) return e;
+  const NearestSamples nearest(samples);
+  const std::size_t stride = (samples.size() + kNoiseProbes - 1) / kNoiseProbes;
+  std::vector<Probe> probes((samples.size() + stride - 1) / stride);
+  parallel_range(0, probes.size(),
+                 [&](std::size_t k) { probes[k] = measure(nearest, samples, k * stride); });
+  std::vector<double> ratios;
+  double spacing = 0;
+  for (const Probe& p : probes) {
+    ratios.push_back(p.ratio);
+    spacing += p.mean_distance;
+  }
+  spacing /= double(probes.size());
+  std::size_t far = 0;
+  for (const Probe& p : probes) far += p.rms_distance > kNoiseOutlierFactor * spacing;
+  e.measured = true;
+  e.probes = probes.size();
+  e.level = median(ratios);
+  e.outlier_fraction = double(far) / double(probes.size());
+  return e;
+}
+
+Options choose_noise_handling(const Options& given, const NoiseEstimate& e) {
+  Options o = given;
+  if (!given.noise_auto || !e.measured) return o;
+  if (e.outlier_fraction > 0 && o.outlier_factor == 0) o.outlier_factor = kNoiseOutlierFactor;
+  if (e.level < kCleanLevel) return o;
+  if (o.noise_lambda == 0) o.noise_lambda = kNoiseLambda;
+  // Jet smoothing rounds sharp edges (§6.2 needs them): not with --sharp.
+  const bool smooth = e.level >= kSmoothingLevel || e.outlier_fraction >= kSmoothingOutliers;
+  if (smooth && o.smoothing_neighbors == 0 && !o.sharp_corners)
+    o.smoothing_neighbors = smoothing_neighbours(e.level);
+  return o;
+}
+
+}  // namespace powercrust::internal
