@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // What Options::noise_auto costs, in one run: on clean samples the estimate
 // beside the reconstruction without it (the same output), on noisy samples
-// (Gaussian noise of 1% of the diagonal) the denoising it chose beside the
+// (Gaussian noise, 1% of the diagonal unless --noise) the denoising it chose beside the
 // rest of the reconstruction, and CGAL::jet_smooth_point_set with the same
 // neighbours and rounds as the baseline of the smoothing; one and two
 // threads.
-//   noise_cost [SHAPE ...] [--sizes N,N,...]   (default: ellipsoid torus bumpy, 20000,1000000)
+//   noise_cost [SHAPE ...] [--sizes N,N,...] [--noise F]
+// (default: ellipsoid torus bumpy, 20000,1000000, noise F = 0.01 of the
+// diagonal; at 1M samples that is 7 spacings: --noise 0.0014 is the 20k
+// level again, about one spacing)
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -109,12 +112,15 @@ int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a line per case as it ends, also into a file
   std::vector<std::string> shapes;
   std::vector<std::size_t> sizes = {20000, 1000000};
+  double noise = 0.01;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--sizes" && i + 1 < argc) {
       sizes.clear();
       std::stringstream list(argv[++i]);
       for (std::string n; std::getline(list, n, ',');) sizes.push_back(std::stoul(n));
+    } else if (a == "--noise" && i + 1 < argc) {
+      noise = std::stod(argv[++i]);
     } else if (powercrust::bench::is_shape(a)) {
       shapes.push_back(a);
     } else {
@@ -126,7 +132,7 @@ int main(int argc, char** argv) {
   for (std::size_t n : sizes)
     for (const std::string& shape : shapes) {
       const auto pts = powercrust::bench::sample_shape(shape, n);
-      const auto noisy_pts = noisy(pts, 0.01);
+      const auto noisy_pts = noisy(pts, noise);
       for (unsigned threads : {1u, 2u}) {
         clean_case(shape, pts, threads);
         noisy_case(shape, noisy_pts, threads);

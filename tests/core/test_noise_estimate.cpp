@@ -130,6 +130,8 @@ TEST_P(NoisyDefaults, GiveAValidSolidNearTheSurface) {
 INSTANTIATE_TEST_SUITE_P(Auto, NoisyDefaults,
                          testing::Values(NoisyCase{torus, 0.002, 0.0, 0.01, false},
                                          NoisyCase{bumpy, 0.002, 0.01, 0.01, true},
+                                         // with 32 neighbours its hole was filled:
+                                         NoisyCase{torus, 0.002, 0.01, 0.01, true},
                                          NoisyCase{ellipsoid, 0.01, 0.0, 0.03, true},
                                          NoisyCase{torus, 0.01, 0.01, 0.03, true}),
                          [](const testing::TestParamInfo<NoisyCase>& info) {

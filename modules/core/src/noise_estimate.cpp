@@ -37,10 +37,16 @@ constexpr double kSmoothingLevel = 0.7;
 // Hausdorff 3.7% of the diagonal with the test alone). 1% outliers in the
 // box measure 0.3-0.5%; the Berger scans 0-0.006%.
 constexpr double kSmoothingOutliers = 5e-4;
+// Above that fraction, the removal goes down to twice the average spacing:
+// at 4, a clean torus with 1% outliers in the box kept 145 of 200, and those
+// inside its hole filled it (genus 0, Hausdorff 7.8% of the diagonal).
+constexpr double kManyOutliersFactor = 2.0;
 
-// 48 neighbours, as measured at level 1; more noise, more neighbours.
+// 48 neighbours, as measured at level 1; more noise, more neighbours. Not
+// fewer below: 32 left a torus under noise of 0.2% of the diagonal and 1%
+// outliers (level 0.49) with handles whose removal filled its hole.
 unsigned smoothing_neighbours(double level) {
-  return static_cast<unsigned>(std::lround(std::clamp(48.0 * level, 32.0, 96.0)));
+  return static_cast<unsigned>(std::lround(std::clamp(48.0 * level, 48.0, 96.0)));
 }
 
 struct Probe {
@@ -103,7 +109,9 @@ NoiseEstimate estimate_noise(const std::vector<Point>& samples) {
 Options choose_noise_handling(const Options& given, const NoiseEstimate& e) {
   Options o = given;
   if (!given.noise_auto || !e.measured) return o;
-  if (e.outlier_fraction > 0 && o.outlier_factor == 0) o.outlier_factor = kNoiseOutlierFactor;
+  if (e.outlier_fraction > 0 && o.outlier_factor == 0)
+    o.outlier_factor = e.outlier_fraction >= kSmoothingOutliers ? kManyOutliersFactor
+                                                                : kNoiseOutlierFactor;
   if (e.level < kCleanLevel) return o;
   if (o.noise_lambda == 0) o.noise_lambda = kNoiseLambda;
   // Jet smoothing rounds sharp edges (§6.2 needs them): not with --sharp.

@@ -57,10 +57,10 @@ struct Options {
   // fields below what they leave at 0:
   // - level below 0.1 and no outlier: nothing, the output is the one of
   //   noise_auto false (clean data keeps the accuracy of its sharp edges);
-  // - outliers: outlier_factor kNoiseOutlierFactor;
+  // - outliers: outlier_factor kNoiseOutlierFactor, or 2 above 0.05%;
   // - level 0.1 or more: the skinnyness test, noise_lambda 0.2;
   // - level 0.7 or more, or outliers above 0.05% on a noisy sample:
-  //   smoothing with 48 x level neighbours (32 to 96), not with
+  //   smoothing with 48 x level neighbours (48 to 96), not with
   //   sharp_corners. Smoothing below that level measured worse on the real
   //   scans (Happy Buddha genus 159 instead of 22, Berger daratech 27
   //   instead of 6), and the test alone keeps 0.2% noise within 0.7% of the
