@@ -14,7 +14,8 @@ namespace {
 
 // 24 neighbours (as the outlier test, outlier_removal.cpp): a disc wide
 // enough that a degree-2 fit (6 coefficients) has 19 residual degrees of
-// freedom, small enough to stay on one side of a thin part.
+// freedom. Parts thinner than about 2 spacings (shapes.py's plates at 20k)
+// put both faces in one disc and read as noise: a known limit (README).
 constexpr unsigned kNeighbours = 24;
 // The median over this many probes lies within a few percent of the median
 // over all samples (measured: 20k shapes, 4000 probes against all 20000);
