@@ -4,6 +4,7 @@ powercrust_module_library(core
   src/input_preparation.cpp
   src/outlier_removal.cpp
   src/noise_smoothing.cpp
+  src/edge_sides.cpp
   src/noise_estimate.cpp
   src/nearest_samples.cpp
   src/local_quadric.cpp

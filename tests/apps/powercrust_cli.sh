@@ -86,7 +86,8 @@ if "$app" "$work/sphere.xyz" -o "$work/out/auto.ply" 2>"$work/stderr" &&
 else
   echo "FAIL noise auto"; cat "$work/stderr"; failures=$((failures + 1))
 fi
-# --sharp: the noise test and the same-label pass report, nothing is smoothed.
+# --sharp on clean samples: the noise test and the same-label pass report,
+# nothing is smoothed.
 if "$app" "$work/sphere.xyz" -o "$work/out/sharp.ply" --sharp 2>"$work/stderr" &&
    grep -q '^noise test ' "$work/stderr" &&
    grep -q '^sharp corners .* second poles dropped' "$work/stderr" &&

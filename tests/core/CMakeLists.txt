@@ -9,6 +9,8 @@ powercrust_add_test(core_tests
   test_small_handle_removal.cpp
   test_handle_locations.cpp
   test_sharp_corners.cpp
+  test_edge_sides.cpp
+  test_nearest_samples.cpp
   test_stray_pieces.cpp
   test_valid_solid.cpp
   test_self_intersection_repair.cpp

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 
+#include "internal/nearest_samples.h"
 #include "internal/noise_estimate.h"
 #include "powercrust/reconstruct.h"
 #include "powercrust/surface_check.h"
@@ -16,6 +17,10 @@ namespace {
 
 constexpr std::size_t kSamples = 20000;
 
+NoiseEstimate estimate(const std::vector<Point>& samples) {
+  return internal::estimate_noise(samples, internal::NearestSamples(samples));
+}
+
 struct Levels {
   double clean, noise_02, noise_1;
 };
@@ -23,9 +28,8 @@ struct Levels {
 Levels measure_levels(const Shape& shape, Density density, unsigned seed) {
   const double diag = bbox_diagonal(shape.reference().vertices);
   const auto clean = shape.sample(kSamples, density, seed);
-  return {internal::estimate_noise(clean).level,
-          internal::estimate_noise(with_noise(clean, 0.002 * diag, 0, seed + 1)).level,
-          internal::estimate_noise(with_noise(clean, 0.01 * diag, 0, seed + 2)).level};
+  return {estimate(clean).level, estimate(with_noise(clean, 0.002 * diag, 0, seed + 1)).level,
+          estimate(with_noise(clean, 0.01 * diag, 0, seed + 2)).level};
 }
 
 // Curvature is fitted away (the bumpy sphere's bumps are 0.15 high), noise
@@ -46,10 +50,10 @@ TEST(NoiseEstimate, TellsCurvatureFromNoiseAndSmallNoiseFromLarge) {
 
 TEST(NoiseEstimate, CountsPointsFarFromTheSurfaceAsOutliers) {
   const auto clean = torus().sample(kSamples, Density::NonUniform, 43);
-  EXPECT_EQ(internal::estimate_noise(clean).outlier_fraction, 0.0);
+  EXPECT_EQ(estimate(clean).outlier_fraction, 0.0);
   // Uniform in the box: about half lie within a few spacings of the torus.
   const auto dirty = with_noise(clean, 0.0, 0.01, 44);
-  const double fraction = internal::estimate_noise(dirty).outlier_fraction;
+  const double fraction = estimate(dirty).outlier_fraction;
   EXPECT_GT(fraction, 0.002);
   EXPECT_LT(fraction, 0.011);
 }
@@ -69,9 +73,9 @@ TEST(NoiseEstimate, ChoosesNothingForCleanSamplesAndKeepsWhatWasGiven) {
   given.noise_auto = false;
   EXPECT_EQ(internal::choose_noise_handling(given, noisy).smoothing_neighbors, 0u);
   given.noise_auto = true;
-  given.sharp_corners = true;  // smoothing would round the edges it keeps
+  given.sharp_corners = true;  // the smoothing keeps edges (edge_sides.h): chosen with it too
   const Options sharp = internal::choose_noise_handling(given, noisy);
-  EXPECT_EQ(sharp.smoothing_neighbors, 0u);
+  EXPECT_EQ(sharp.smoothing_neighbors, 48u);
   EXPECT_EQ(sharp.noise_lambda, 0.05);
 }
 

@@ -59,8 +59,8 @@ TEST(SharpCorners, ConvexAndConcaveEdgesOfACylinderOnACube) {
 }
 
 // --sharp with the default noise handling on a noisy cube: the estimate
-// finds the noise and adds nothing the edges would lose (no smoothing); the
-// test and the same-label pass keep the crust at the edges.
+// finds noise below the smoothing level, so the test and the same-label
+// pass alone keep the crust at the edges.
 TEST(SharpCorners, NoisyCubeKeepsItsEdgesUnderTheDefaultNoiseHandling) {
   SharpShape cube = sampled_cube(20000, 4);
   cube.samples = with_noise(cube.samples, 0.002 * 2 * std::sqrt(3.0), 0.0, 5);
@@ -81,6 +81,39 @@ TEST(SharpCorners, NoisyCubeKeepsItsEdgesUnderTheDefaultNoiseHandling) {
   EXPECT_TRUE(t.closed_oriented_manifold());
   EXPECT_EQ(t.genus(), 0);
   EXPECT_LT(d.mean, 0.5 * cube.spacing());
+}
+
+// Outliers on top of the noise make the estimate choose smoothing, with
+// --sharp too: fitted to one face's samples next to an edge, it keeps the
+// edges where it removes the noise, and the crust keeps within 1% of the
+// diagonal of the true cube everywhere (smoothing fitted across the edges
+// left 1.29% at the edges of a 20k cube at the defaults).
+TEST(SharpCorners, NoisyCubeWithOutliersIsSmoothedAndKeepsItsEdges) {
+  SharpShape cube = sampled_cube(20000, 8);
+  const double diagonal = 2 * std::sqrt(3.0);
+  cube.samples = with_noise(cube.samples, 0.002 * diagonal, 0.01, 9);
+  Options o;
+  o.noise_lambda = 0.1;  // as the apps' --sharp
+  o.sharp_corners = true;
+  const Result r = reconstruct(cube.samples, o);
+  const DistanceStats edges = distances(cube.edge_points, MeshDistance(triangulate(r.crust)));
+  double farthest = 0;  // crust vertex -> the cube's surface
+  for (const Point& v : r.crust.vertices) {
+    const Point outside = (v.cwiseAbs() - Point::Ones()).cwiseMax(0.0);
+    const double inside = std::min(0.0, v.cwiseAbs().maxCoeff() - 1.0);
+    farthest = std::max(farthest, outside.norm() - inside);
+  }
+  const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
+  std::printf("  cube 20k, noise 0.2%%, 1%% outliers, --sharp: smoothing %u, edge -> crust mean "
+              "%.3f, worst %.3f spacings; farthest crust vertex %.3f%% of the diagonal\n",
+              r.options_used.smoothing_neighbors, edges.mean / cube.spacing(),
+              edges.max / cube.spacing(), 100 * farthest / diagonal);
+  EXPECT_GT(r.options_used.smoothing_neighbors, 0u);
+  EXPECT_TRUE(t.closed_oriented_manifold());
+  EXPECT_EQ(t.genus(), 0);
+  EXPECT_EQ(t.components, 1u);
+  EXPECT_LT(edges.mean, 0.5 * cube.spacing());
+  EXPECT_LT(farthest, 0.01 * diagonal);
 }
 
 // --sharp on a clean shape without edges: every sample's poles get opposite

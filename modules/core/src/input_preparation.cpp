@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <algorithm>
+#include <cstdint>
 #include <numeric>
 #include <string>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include "internal/parallel_blocks.h"
 #include "internal/prepared_samples.h"
 #include "internal/sample_denoising.h"
 #include "internal/thread_limit.h"
@@ -12,6 +14,9 @@
 
 namespace powercrust::internal {
 namespace {
+
+// Samples per block of the first round's neighbour search between reports.
+constexpr std::size_t kNeighbourBlock = 1u << 14;
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
@@ -77,26 +82,47 @@ void compose(std::vector<Index>& input_to_sample, const std::vector<Index>& old_
     if (s != kNoSample) s = old_to_new[s];
 }
 
-void drop_outliers(PreparedSamples& prepared, double factor, Statistics& stats,
-                   const std::function<void(double)>& fraction) {
-  const auto outlier = find_outlier_samples(prepared.samples, factor, fraction);
-  std::vector<Index> old_to_new(prepared.samples.size(), kNoSample);
+// Returns the old index of each kept sample.
+std::vector<Index> drop_outliers(PreparedSamples& prepared,
+                                 const std::vector<std::uint8_t>& outlier, Statistics& stats) {
+  std::vector<Index> old_to_new(prepared.samples.size(), kNoSample), kept_old;
   std::vector<Point> kept;
   for (std::size_t i = 0; i < prepared.samples.size(); ++i)
     if (!outlier[i]) {
       old_to_new[i] = static_cast<Index>(kept.size());
       kept.push_back(prepared.samples[i]);
+      kept_old.push_back(static_cast<Index>(i));
     }
   stats.outliers_removed = prepared.samples.size() - kept.size();
   prepared.samples = std::move(kept);
   compose(prepared.input_to_sample, old_to_new);
+  return kept_old;
+}
+
+// The first smoothing round's neighbours, from the tree over the samples
+// before the outliers went: kept[s] is sample s's index there.
+std::vector<std::vector<Index>> first_round_nearest(const NearestSamples& tree,
+                                                    const std::vector<std::uint8_t>& outlier,
+                                                    const std::vector<Index>& kept,
+                                                    unsigned neighbors,
+                                                    const std::function<void(double)>& fraction) {
+  std::vector<Index> old_to_new(outlier.size(), kNoSample);
+  for (std::size_t s = 0; s < kept.size(); ++s) old_to_new[kept[s]] = static_cast<Index>(s);
+  std::vector<std::vector<Index>> nearest(kept.size());
+  parallel_blocks(kept.size(), kNeighbourBlock, 0.0, 1.0, fraction, [&](std::size_t s) {
+    nearest[s] = tree.of(kept[s], neighbors, outlier);
+    for (Index& j : nearest[s]) j = old_to_new[j];
+  });
+  return nearest;
 }
 
 // Smoothing may move two samples onto one point; they are merged again.
-void smooth(PreparedSamples& prepared, const Options& o, Statistics& stats,
+void smooth(PreparedSamples& prepared, const Options& o,
+            std::vector<std::vector<Index>> first_nearest, Statistics& stats,
             const std::function<void(double)>& fraction) {
   stats.mean_smoothing_shift =
-      smooth_samples(prepared.samples, o.smoothing_neighbors, o.smoothing_rounds, fraction);
+      smooth_samples(prepared.samples, o.smoothing_neighbors, o.smoothing_rounds,
+                     std::move(first_nearest), fraction);
   stats.samples_smoothed = prepared.samples.size();
   PreparedSamples merged;
   merge_duplicates(prepared.samples, merged);
@@ -107,23 +133,30 @@ void smooth(PreparedSamples& prepared, const Options& o, Statistics& stats,
 
 }  // namespace
 
-void denoise_samples(PreparedSamples& prepared, const Options& o, Statistics& stats,
-                     const ProgressCallback& report) {
+void denoise_samples(PreparedSamples& prepared, const NearestSamples& tree, const Options& o,
+                     Statistics& stats, const ProgressCallback& report) {
   if (o.outlier_factor <= 0 && o.smoothing_neighbors == 0) return;
   report(Phase::Denoising, 0.0);
   const ThreadLimit threads(o.threads);
-  // Fractions stay inside (0, 1): CGAL reports 0 and 1 too, which would
-  // restart or end the phase's clock.
+  // Fractions stay inside (0, 1): 0 and 1 start and end the phase's clock.
   const double split = o.outlier_factor > 0 && o.smoothing_neighbors > 0 ? 0.3 : 1.0;
-  if (o.outlier_factor > 0)
-    drop_outliers(prepared, o.outlier_factor, stats, [&](double f) {
-      report(Phase::Denoising, std::clamp(split * f, 0.001, 0.999));
-    });
-  if (o.smoothing_neighbors > 0)
-    smooth(prepared, o, stats, [&](double f) {
-      const double from = o.outlier_factor > 0 ? split : 0.0;
-      report(Phase::Denoising, std::clamp(from + (1.0 - from) * f, 0.001, 0.999));
-    });
+  const auto part = [&](double from, double to) {
+    return [&report, from, to](double f) {
+      report(Phase::Denoising, std::clamp(from + (to - from) * f, 0.001, 0.999));
+    };
+  };
+  std::vector<std::uint8_t> outlier(prepared.samples.size(), 0);
+  std::vector<Index> kept(prepared.samples.size());
+  std::iota(kept.begin(), kept.end(), Index{0});
+  if (o.outlier_factor > 0) {
+    outlier = find_outlier_samples(prepared.samples, tree, o.outlier_factor, part(0.0, split));
+    kept = drop_outliers(prepared, outlier, stats);
+  }
+  if (o.smoothing_neighbors > 0) {
+    const double from = o.outlier_factor > 0 ? split : 0.0, mid = from + 0.1 * (1.0 - from);
+    auto first = first_round_nearest(tree, outlier, kept, o.smoothing_neighbors, part(from, mid));
+    smooth(prepared, o, std::move(first), stats, part(mid, 1.0));
+  }
   require_solid(prepared.samples, " after denoising");
   prepared.bounds = Eigen::AlignedBox3d();
   for (const Point& p : prepared.samples) prepared.bounds.extend(p);

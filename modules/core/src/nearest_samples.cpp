@@ -51,4 +51,22 @@ std::vector<Index> NearestSamples::of(std::size_t i, unsigned k) const {
   return out;
 }
 
+std::vector<Index> NearestSamples::of(std::size_t i, unsigned k,
+                                      const std::vector<std::uint8_t>& skip) const {
+  // Skipped samples are few (outliers), so k plus a few usually suffices;
+  // else the query doubles until it has k or has seen every sample.
+  for (std::size_t asked = std::size_t(k) + 8;; asked *= 2) {
+    const unsigned ask = unsigned(std::min(asked, size()));
+    std::vector<Index> out = of(i, ask);
+    out.erase(std::remove_if(out.begin() + 1, out.end(), [&](Index j) { return skip[j] != 0; }),
+              out.end());
+    if (out.size() >= k || ask == size()) {
+      if (out.size() > k) out.resize(k);
+      return out;
+    }
+  }
+}
+
+std::size_t NearestSamples::size() const { return tree_->points.size(); }
+
 }  // namespace powercrust::internal

@@ -68,10 +68,18 @@ Probe measure(const NearestSamples& nearest, const std::vector<Point>& samples, 
   }
   probe.mean_distance = sum / kNeighbours;
   probe.rms_distance = std::sqrt(sum2 / kNeighbours);
-  const double nearest_distance = (samples[nb[1]] - samples[i]).norm();
-  const LocalQuadric q = fit_quadric(samples, nb);
-  if (q.valid && nearest_distance > 0) probe.ratio = q.rms_residual / nearest_distance;
+  probe.ratio = noise_ratio(samples, nb);
   return probe;
+}
+
+}  // namespace
+
+double noise_ratio(const std::vector<Point>& samples, const std::vector<Index>& nearest) {
+  if (nearest.size() < kNeighbours + 1) return 0;
+  const std::vector<Index> disc(nearest.begin(), nearest.begin() + kNeighbours + 1);
+  const double nearest_distance = (samples[disc[1]] - samples[disc[0]]).norm();
+  const LocalQuadric q = fit_quadric(samples, disc);
+  return q.valid && nearest_distance > 0 ? q.rms_residual / nearest_distance : 0.0;
 }
 
 double median(std::vector<double> v) {
@@ -81,12 +89,9 @@ double median(std::vector<double> v) {
   return *mid;
 }
 
-}  // namespace
-
-NoiseEstimate estimate_noise(const std::vector<Point>& samples) {
+NoiseEstimate estimate_noise(const std::vector<Point>& samples, const NearestSamples& nearest) {
   NoiseEstimate e;
   if (samples.size() <= kNeighbours) return e;
-  const NearestSamples nearest(samples);
   const std::size_t stride = (samples.size() + kNoiseProbes - 1) / kNoiseProbes;
   std::vector<Probe> probes((samples.size() + stride - 1) / stride);
   parallel_range(0, probes.size(),
@@ -115,10 +120,8 @@ Options choose_noise_handling(const Options& given, const NoiseEstimate& e) {
                                                                 : kNoiseOutlierFactor;
   if (e.level < kCleanLevel) return o;
   if (o.noise_lambda == 0) o.noise_lambda = kNoiseLambda;
-  // Jet smoothing rounds sharp edges (§6.2 needs them): not with --sharp.
   const bool smooth = e.level >= kSmoothingLevel || e.outlier_fraction >= kSmoothingOutliers;
-  if (smooth && o.smoothing_neighbors == 0 && !o.sharp_corners)
-    o.smoothing_neighbors = smoothing_neighbours(e.level);
+  if (smooth && o.smoothing_neighbors == 0) o.smoothing_neighbors = smoothing_neighbours(e.level);
   return o;
 }
 

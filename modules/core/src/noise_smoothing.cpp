@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <algorithm>
+#include <cmath>
 #include <functional>
 
+#include "internal/edge_sides.h"
 #include "internal/local_quadric.h"
 #include "internal/nearest_samples.h"
+#include "internal/noise_estimate.h"
 #include "internal/parallel_blocks.h"
 #include "internal/sample_denoising.h"
 
@@ -13,44 +16,109 @@ namespace {
 // Samples per block between progress reports: a fit over 50 neighbours
 // takes a few microseconds, so a block is well under 0.5 s (error.h).
 constexpr std::size_t kSmoothingBlock = 1u << 14;
+// How far, in the jet's residuals, a sample with no side stands out of the
+// jet through all its neighbours when it is an outlier (smoothed() below).
+constexpr double kOutlierResiduals = 3.0;
+// Samples whose noise ratio sets the normals' neighbourhood, spread evenly.
+constexpr std::size_t kLevelProbes = 4000;
 
-// fn(i) for every sample, in blocks, with progress from..to between them.
-template <class Fn>
-void each_sample(std::size_t n, double from, double to,
-                 const std::function<void(double)>& fraction, Fn&& fn) {
-  for (std::size_t begin = 0; begin < n; begin += kSmoothingBlock) {
-    const std::size_t end = std::min(n, begin + kSmoothingBlock);
-    parallel_range(begin, end, fn);
-    fraction(from + (to - from) * double(end) / double(n));
+// How many neighbours the normals of edge_sides.h are estimated from: 24
+// (as the noise estimate's disc) on samples of noise level 0.5 or less,
+// more in proportion above, so that noise turns the normals as little as
+// at 0.5 (a principal normal's error grows with the noise over the count).
+// Measured on 20k shapes under noise of 1% of the diagonal (level 1): with
+// 24, a third of the torus's samples lost a fifth of their neighbours to
+// normals turned by noise and the Hausdorff distance rose from 0.8% to 2.1%
+// of the diagonal; with 48 they kept 99.5%, while the cube's samples next
+// to its edges still lost those of the other face.
+unsigned normal_neighbours(const std::vector<Point>& samples,
+                           const std::vector<std::vector<Index>>& nearest, unsigned most) {
+  const std::size_t stride = (samples.size() + kLevelProbes - 1) / kLevelProbes;
+  std::vector<double> ratios;
+  for (std::size_t i = 0; i < samples.size(); i += stride)
+    ratios.push_back(noise_ratio(samples, nearest[i]));
+  const double fewest = std::min(24u, most);
+  const double count = std::clamp(48.0 * median(std::move(ratios)), fewest, double(most));
+  return static_cast<unsigned>(std::lround(count));
+}
+
+// The sharpened normals of edge_sides.h for every sample, at progress `at`.
+void edge_normals(const std::vector<Point>& samples, const std::vector<std::vector<Index>>& nearest,
+                  unsigned neighbors, double at, const std::function<void(double)>& fraction,
+                  std::vector<Point>& normals) {
+  const std::size_t n = samples.size();
+  const unsigned count = normal_neighbours(samples, nearest, neighbors);
+  normals.resize(n);
+  parallel_blocks(n, kSmoothingBlock, at, at, fraction, [&](std::size_t i) {
+    normals[i] = principal_normal(samples, nearest[i], count);
+  });
+  // Each pass reads the last one's normals only: the same on any thread count.
+  std::vector<Point> sharpened(n);
+  for (int pass = 0; pass < kSharpeningPasses; ++pass) {
+    parallel_blocks(n, kSmoothingBlock, at, at, fraction, [&](std::size_t i) {
+      sharpened[i] = bilateral_normal(normals, nearest[i], count);
+    });
+    normals.swap(sharpened);
   }
+}
+
+// Sample i moved onto the jet fitted to its side of an edge (edge_sides.h).
+// With too few on its side to fit (fewer than 7: no neighbour's normal
+// agrees with its own), it lies next to an edge with a normal between the
+// faces, where it stays, or it is an outlier the removal left, which the
+// jet through all its neighbours pulls onto the surface: it stands out of
+// that jet by more than kOutlierResiduals times the jet's own residual.
+// Measured: moving every such sample onto that jet put the crust of a 20k
+// cube under noise of 0.2% and 1% outliers 1.18% of the diagonal from the
+// cube instead of 0.86%; leaving every one in place kept the outliers in
+// a 10k torus's hole, and they filled it.
+Point smoothed(const std::vector<Point>& samples, const std::vector<Index>& nearest,
+               const std::vector<Point>& normals) {
+  const Point& p = samples[nearest[0]];
+  const std::vector<Index> side = same_side(nearest, normals);
+  if (side.size() >= 7) return project(fit_quadric(samples, side), p);
+  const LocalQuadric all = fit_quadric(samples, nearest);
+  const Point onto = project(all, p);
+  return (onto - p).norm() > kOutlierResiduals * all.rms_residual ? onto : p;
 }
 
 }  // namespace
 
 // Jet smoothing at degree 2 (as CGAL::jet_smooth_point_set), on all
-// cores. The neighbours are searched again each round: reusing the first
-// round's (half the time) lost the hole of a 10k torus under noise of 1%
-// of the diagonal, where a round moves samples by about the tube's
-// spacing. Each round reads the old positions only, so the result is the
-// same for any thread count.
+// cores, each jet fitted to the neighbours on the sample's side of a sharp
+// edge (edge_sides.h): fitted across the edge it is a rounded edge, and
+// the cube and the cylinder on a cube under noise of 0.2% of the diagonal
+// and 1% outliers (20k) came out 1.29% and 1.41% of the diagonal from the
+// true surface at their edges, 0.86% and 0.89% with the sides. The
+// neighbours are searched again each round (the first round's come from
+// reconstruct's shared kd-tree): reusing the first round's (half the
+// time) lost the hole of a 10k torus under noise of 1% of the diagonal,
+// where a round moves samples by about the tube's spacing. Each round
+// reads the old positions only, so the result is the same for any thread
+// count.
 double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned rounds,
+                      std::vector<std::vector<Index>> first_nearest,
                       const std::function<void(double)>& fraction) {
   // A degree-2 fit has six coefficients: fewer samples fit nothing.
   if (samples.size() <= std::max(neighbors, 6u)) return 0.0;
   const std::size_t n = samples.size();
   const std::vector<Point> original = samples;
   std::vector<Point> next(n);
-  std::vector<std::vector<Index>> nearest(n);
+  std::vector<std::vector<Index>> nearest = std::move(first_nearest);
+  const bool first_given = nearest.size() == n;
+  nearest.resize(n);
+  std::vector<Point> normals;
   for (unsigned round = 0; round < rounds; ++round) {
     const double from = double(round) / rounds, mid = (round + 0.5) / rounds,
                  to = double(round + 1) / rounds;
-    {
+    if (round > 0 || !first_given) {
       const NearestSamples tree(samples);
-      each_sample(n, from, mid, fraction,
-                  [&](std::size_t i) { nearest[i] = tree.of(i, neighbors); });
+      parallel_blocks(n, kSmoothingBlock, from, mid, fraction,
+                      [&](std::size_t i) { nearest[i] = tree.of(i, neighbors); });
     }
-    each_sample(n, mid, to, fraction, [&](std::size_t i) {
-      next[i] = project(fit_quadric(samples, nearest[i]), samples[i]);
+    edge_normals(samples, nearest, neighbors, mid, fraction, normals);
+    parallel_blocks(n, kSmoothingBlock, mid, to, fraction, [&](std::size_t i) {
+      next[i] = smoothed(samples, nearest[i], normals);
     });
     samples.swap(next);
   }

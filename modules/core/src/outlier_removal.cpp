@@ -1,50 +1,57 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <cmath>
 #include <cstdint>
-#include <utility>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/compute_average_spacing.h>
-#include <CGAL/property_map.h>
-#include <CGAL/remove_outliers.h>
-
+#include "internal/parallel_blocks.h"
 #include "internal/sample_denoising.h"
-#include "internal/stoppable_callback.h"
 
 namespace powercrust::internal {
 namespace {
 
-using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using IndexedPoint = std::pair<K::Point_3, Index>;
-
 // Enough neighbours that a sample on a surface sees a disc around it, few
 // enough that a cluster of a handful of outliers still looks sparse.
 constexpr unsigned kOutlierNeighbors = 24;
+// Samples per block between progress reports (25 neighbours: about 2 us).
+constexpr std::size_t kOutlierBlock = 1u << 16;
+
+struct NeighbourDistances {
+  double mean = 0;     // CGAL::compute_average_spacing of the sample
+  double squared = 0;  // the mean squared distance of CGAL::remove_outliers
+};
+
+// As CGAL defines both: over the sample's k + 1 nearest, itself included
+// at distance 0, so that the test flags what CGAL::remove_outliers (with
+// threshold_percent 100) flagged before the kd-tree was shared.
+NeighbourDistances distances_of(const std::vector<Point>& samples, const NearestSamples& tree,
+                                std::size_t i) {
+  const std::vector<Index> nearest = tree.of(i, kOutlierNeighbors + 1);
+  NeighbourDistances d;
+  for (Index j : nearest) {
+    const double d2 = (samples[j] - samples[i]).squaredNorm();
+    d.mean += std::sqrt(d2);
+    d.squared += d2;
+  }
+  d.mean /= double(nearest.size());
+  d.squared /= double(nearest.size());
+  return d;
+}
 
 }  // namespace
 
-std::vector<std::uint8_t> find_outlier_samples(const std::vector<Point>& samples, double factor,
+std::vector<std::uint8_t> find_outlier_samples(const std::vector<Point>& samples,
+                                               const NearestSamples& tree, double factor,
                                                const std::function<void(double)>& fraction) {
-  std::vector<std::uint8_t> outlier(samples.size(), 0);
-  if (samples.size() <= kOutlierNeighbors) return outlier;
-  std::vector<IndexedPoint> points;
-  points.reserve(samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i)
-    points.emplace_back(K::Point_3(samples[i].x(), samples[i].y(), samples[i].z()), Index(i));
-  const auto point_map = CGAL::First_of_pair_property_map<IndexedPoint>();
-  StoppableCallback callback(fraction);
-  const double spacing = CGAL::compute_average_spacing<CGAL::Parallel_if_available_tag>(
-      points, kOutlierNeighbors,
-      CGAL::parameters::point_map(point_map).callback(callback.span(0.0, 0.5)));
-  callback.rethrow_if_stopped();
-  // threshold_percent 100: the distance alone decides, not a quota.
-  const auto first = CGAL::remove_outliers<CGAL::Parallel_if_available_tag>(
-      points, kOutlierNeighbors,
-      CGAL::parameters::point_map(point_map)
-          .threshold_percent(100.0)
-          .threshold_distance(factor * spacing)
-          .callback(callback.span(0.5, 1.0)));
-  callback.rethrow_if_stopped();
-  for (auto it = first; it != points.end(); ++it) outlier[it->second] = 1;
+  const std::size_t n = samples.size();
+  std::vector<std::uint8_t> outlier(n, 0);
+  if (n <= kOutlierNeighbors) return outlier;
+  std::vector<NeighbourDistances> d(n);
+  parallel_blocks(n, kOutlierBlock, 0.0, 1.0, fraction,
+                  [&](std::size_t i) { d[i] = distances_of(samples, tree, i); });
+  double spacing = 0;
+  for (const NeighbourDistances& di : d) spacing += di.mean;
+  spacing /= double(n);
+  const double threshold = factor * spacing;
+  for (std::size_t i = 0; i < n; ++i) outlier[i] = d[i].squared >= threshold * threshold;
   return outlier;
 }
 

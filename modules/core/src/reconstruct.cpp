@@ -15,6 +15,7 @@
 #include "internal/intentional_holes.h"
 #include "internal/label_settling.h"
 #include "internal/labeling.h"
+#include "internal/nearest_samples.h"
 #include "internal/noise_estimate.h"
 #include "internal/pole_set.h"
 #include "internal/power_diagram.h"
@@ -271,16 +272,24 @@ Result reconstruct(const std::vector<Point>& points, const Options& options,
   internal::PreparedSamples prepared = internal::prepare_samples(points);
   r.stats.input_points = points.size();
   r.options_used = options;
+  // One kd-tree for the estimate, the outlier test and the first smoothing
+  // round (nearest_samples.h); it is part of the estimate's time.
+  std::unique_ptr<internal::NearestSamples> nearest;
   if (options.noise_auto) {
     const auto start = std::chrono::steady_clock::now();
-    r.noise = internal::estimate_noise(prepared.samples);
+    nearest = std::make_unique<internal::NearestSamples>(prepared.samples);
+    r.noise = internal::estimate_noise(prepared.samples, *nearest);
     r.options_used = internal::choose_noise_handling(options, r.noise);
     r.stats.noise_estimate_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   report(Phase::Preparing, 1.0);
   const Options& used = r.options_used;
-  internal::denoise_samples(prepared, used, r.stats, report);
+  if (used.outlier_factor > 0 || used.smoothing_neighbors > 0) {
+    if (!nearest) nearest = std::make_unique<internal::NearestSamples>(prepared.samples);
+    internal::denoise_samples(prepared, *nearest, used, r.stats, report);
+  }
+  nearest.reset();
   r.stats.samples = prepared.samples.size();
   r.stats.duplicates_merged = prepared.duplicates;
 

@@ -60,11 +60,12 @@ struct Options {
   // - outliers: outlier_factor kNoiseOutlierFactor, or 2 above 0.05%;
   // - level 0.1 or more: the skinnyness test, noise_lambda 0.2;
   // - level 0.7 or more, or outliers above 0.05% on a noisy sample:
-  //   smoothing with 48 x level neighbours (48 to 96), not with
-  //   sharp_corners. Smoothing below that level measured worse on the real
-  //   scans (Happy Buddha genus 159 instead of 22, Berger daratech 27
-  //   instead of 6), and the test alone keeps 0.2% noise within 0.7% of the
-  //   surface on smooth 20k shapes.
+  //   smoothing with 48 x level neighbours (48 to 96), with sharp_corners
+  //   as well (the smoothing keeps edges). Smoothing below that level
+  //   measured worse on the real scans (Happy Buddha genus 159 instead of
+  //   22, Berger daratech 27 instead of 6; 21 with the edge-keeping fit),
+  //   and the test alone keeps 0.2% noise within 0.7% of the surface on
+  //   smooth 20k shapes.
   // Result::options_used says what ran. false = the fields below as given.
   bool noise_auto = true;
 
@@ -80,10 +81,13 @@ struct Options {
   // points far from every surface; those near one are left to smoothing.
   double outlier_factor = 0.0;
   // smoothing_neighbors > 0: each sample is moved onto the degree-2 jet
-  // surface fitted to it and its smoothing_neighbors - 1 nearest samples
-  // (as CGAL::jet_smooth_point_set, on all cores: noise_smoothing.cpp),
-  // smoothing_rounds times. Rounds sharp edges: not for clean
-  // data. 0 = off; else 6 to 1000 and 1 to 20 rounds.
+  // surface fitted to it and those of its smoothing_neighbors - 1 nearest
+  // samples that lie on its side of any sharp edge (as
+  // CGAL::jet_smooth_point_set, but fitted to one face where normals
+  // sharpened by bilateral filtering part by more than 30 degrees: a noisy
+  // cube keeps its edges; noise_smoothing.cpp, edge_sides.cpp, on all
+  // cores), smoothing_rounds times. Not for clean data, where it only
+  // blurs. 0 = off; else 6 to 1000 and 1 to 20 rounds.
   unsigned smoothing_neighbors = 0;
   unsigned smoothing_rounds = 2;
 

@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The k nearest samples of a sample, for the noise estimate and the
-// smoothing (a CGAL kd-tree over the samples, queried from any thread).
+// The k nearest samples of a sample (a CGAL kd-tree over the samples,
+// queried from any thread). reconstruct() builds one over the prepared
+// samples and shares it: the noise estimate, the outlier test and the
+// first smoothing round query it; later rounds need one over the moved
+// samples.
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -19,6 +23,10 @@ class NearestSamples {
   // The k samples nearest to sample i, i itself first, nearest first;
   // fewer when there are fewer samples.
   std::vector<Index> of(std::size_t i, unsigned k) const;
+  // The same among the samples j with skip[j] == 0 (i among them): the
+  // neighbours a tree over those samples alone would find.
+  std::vector<Index> of(std::size_t i, unsigned k, const std::vector<std::uint8_t>& skip) const;
+  std::size_t size() const;
 
  private:
   struct Tree;

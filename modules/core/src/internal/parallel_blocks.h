@@ -8,6 +8,7 @@
 // the callback, error.h) never leaves a worker thread.
 #include <algorithm>
 #include <cstddef>
+#include <functional>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
@@ -39,6 +40,18 @@ void parallel_blocks(std::size_t n, ProgressTicker& ticker, Body&& body) {
     const std::size_t end = std::min(n, begin + kLoopStride);
     parallel_range(begin, end, body);
     ticker.steps(end - begin);
+  }
+}
+
+// As parallel_range over [0, n), in blocks of `block`; after each block,
+// fraction() hears the share done, mapped onto from..to.
+template <class Body>
+void parallel_blocks(std::size_t n, std::size_t block, double from, double to,
+                     const std::function<void(double)>& fraction, Body&& body) {
+  for (std::size_t begin = 0; begin < n; begin += block) {
+    const std::size_t end = std::min(n, begin + block);
+    parallel_range(begin, end, body);
+    if (fraction) fraction(from + (to - from) * double(end) / double(n));
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include "internal/nearest_samples.h"
 #include "powercrust/options.h"
 #include "powercrust/progress.h"
 #include "powercrust/result.h"
@@ -23,8 +24,9 @@ struct PreparedSamples {
 PreparedSamples prepare_samples(const std::vector<Point>& points);
 
 // Options::outlier_factor and Options::smoothing_neighbors, when set; then
-// the same checks again. Input points dropped map to kNoSample.
-void denoise_samples(PreparedSamples& prepared, const Options& options, Statistics& stats,
-                     const ProgressCallback& report);
+// the same checks again. Input points dropped map to kNoSample. `tree` is
+// over prepared.samples as they come in (nearest_samples.h).
+void denoise_samples(PreparedSamples& prepared, const NearestSamples& tree, const Options& options,
+                     Statistics& stats, const ProgressCallback& report);
 
 }  // namespace powercrust::internal

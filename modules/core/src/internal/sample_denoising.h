@@ -8,21 +8,28 @@
 #include <functional>
 #include <vector>
 
+#include "internal/nearest_samples.h"
 #include "powercrust/progress.h"
 #include "powercrust/result.h"
 
 namespace powercrust::internal {
 
 // flags[i] = 1 when sample i is an outlier: the RMS distance to its nearest
-// samples exceeds factor times the samples' average spacing. fraction()
-// reports progress (from CGAL's thread, see stoppable_callback.h).
-std::vector<std::uint8_t> find_outlier_samples(const std::vector<Point>& samples, double factor,
+// samples exceeds factor times the samples' average spacing (as
+// CGAL::remove_outliers and CGAL::compute_average_spacing define them), on
+// the kd-tree over `samples`. fraction() reports progress.
+std::vector<std::uint8_t> find_outlier_samples(const std::vector<Point>& samples,
+                                               const NearestSamples& tree, double factor,
                                                const std::function<void(double)>& fraction);
 
-// Moves every sample onto the degree-2 jet surface fitted to its
-// `neighbors` nearest samples, `rounds` times. fraction() reports progress.
-// Returns the mean distance a sample moved.
+// Moves every sample onto the degree-2 jet surface fitted to those of its
+// `neighbors` nearest samples on its own side of any sharp edge
+// (edge_sides.h), `rounds` times. first_nearest, when not empty, holds the
+// first round's neighbours (NearestSamples::of of every sample); later
+// rounds search the moved samples. fraction() reports progress. Returns
+// the mean distance a sample moved.
 double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned rounds,
-                    const std::function<void(double)>& fraction);
+                      std::vector<std::vector<Index>> first_nearest,
+                      const std::function<void(double)>& fraction);
 
 }  // namespace powercrust::internal
