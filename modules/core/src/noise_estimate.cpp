@@ -36,8 +36,11 @@ constexpr double kSmoothingLevel = 0.7;
 // from the surface, and those near it stand out of the crust as spikes
 // unless smoothed onto it (20k bumpy sphere, noise 0.2% and 1% outliers:
 // Hausdorff 3.7% of the diagonal with the test alone). 1% outliers in the
-// box measure 0.3-0.5%; the Berger scans 0-0.006%.
-constexpr double kSmoothingOutliers = 5e-4;
+// box measure 0.18-0.5% (20k shapes, noise 0 to 1%); the Berger et al.
+// scans 0-0.05%: gargoyle 2 of 3977 probes, and at 0.05% it was smoothed
+// and removed at 2x the spacing into genus 14 (genus 2 with the test and
+// the removal at 4x, as at 0.1%).
+constexpr double kSmoothingOutliers = 1e-3;
 // Above that fraction, the removal goes down to twice the average spacing:
 // at 4, a clean torus with 1% outliers in the box kept 145 of 200, and those
 // inside its hole filled it (genus 0, Hausdorff 7.8% of the diagonal).

@@ -51,15 +51,15 @@ struct Options {
   //   exceeds kNoiseOutlierFactor times the average spacing.
   // Measured on 20k samples of eight shapes: clean (uniform or 10:1 in
   // density) below 0.01; Gaussian noise of 0.2% of the diagonal 0.39-0.49,
-  // of 1% 0.97-1.06; 1% outliers in the box 0.3-0.5% outliers. Real scans:
+  // of 1% 0.97-1.06; 1% outliers in the box 0.18-0.5% outliers. Real scans:
   // the bunny's merged scans 0.17, the Happy Buddha's 0.42, the Berger et
-  // al. scans 0.18-0.44 with 0-0.006% outliers. The choice adds to the
+  // al. scans 0.18-0.44 with 0-0.05% outliers. The choice adds to the
   // fields below what they leave at 0:
   // - level below 0.1 and no outlier: nothing, the output is the one of
   //   noise_auto false (clean data keeps the accuracy of its sharp edges);
-  // - outliers: outlier_factor kNoiseOutlierFactor, or 2 above 0.05%;
+  // - outliers: outlier_factor kNoiseOutlierFactor, or 2 above 0.1%;
   // - level 0.1 or more: the skinnyness test, noise_lambda 0.2;
-  // - level 0.7 or more, or outliers above 0.05% on a noisy sample:
+  // - level 0.7 or more, or outliers above 0.1% on a noisy sample:
   //   smoothing with 48 x level neighbours (48 to 96), with sharp_corners
   //   as well (the smoothing keeps edges). Smoothing below that level
   //   measured worse on the real scans (Happy Buddha genus 159 instead of
