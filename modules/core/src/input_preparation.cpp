@@ -109,8 +109,11 @@ std::vector<std::vector<Index>> first_round_nearest(const NearestSamples& tree,
   std::vector<Index> old_to_new(outlier.size(), kNoSample);
   for (std::size_t s = 0; s < kept.size(); ++s) old_to_new[kept[s]] = static_cast<Index>(s);
   std::vector<std::vector<Index>> nearest(kept.size());
-  parallel_blocks(kept.size(), kNeighbourBlock, 0.0, 1.0, fraction, [&](std::size_t s) {
-    nearest[s] = tree.of(kept[s], neighbors, outlier);
+  const std::vector<Index>& order = tree.spatial_order();
+  parallel_blocks(order.size(), kNeighbourBlock, 0.0, 1.0, fraction, [&](std::size_t r) {
+    const Index s = old_to_new[order[r]];
+    if (s == kNoSample) return;  // an outlier
+    nearest[s] = tree.of(order[r], neighbors, outlier);
     for (Index& j : nearest[s]) j = old_to_new[j];
   });
   return nearest;

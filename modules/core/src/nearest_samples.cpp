@@ -4,6 +4,8 @@
 #include <algorithm>
 
 #include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/hilbert_sort.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Simple_cartesian.h>
@@ -17,19 +19,46 @@ using PointMap = CGAL::Pointer_property_map<K::Point_3>::const_type;
 using Traits = CGAL::Search_traits_adapter<std::size_t, PointMap, CGAL::Search_traits_3<K>>;
 using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
 
+std::vector<K::Point_3> cgal_points(const std::vector<Point>& samples) {
+  std::vector<K::Point_3> points;
+  points.reserve(samples.size());
+  for (const Point& p : samples) points.emplace_back(p.x(), p.y(), p.z());
+  return points;
+}
+
 }  // namespace
 
+std::vector<Index> spatial_order(const std::vector<Point>& samples) {
+  const std::vector<K::Point_3> points = cgal_points(samples);
+  std::vector<std::size_t> order(samples.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  using SortTraits = CGAL::Spatial_sort_traits_adapter_3<K, PointMap>;
+  CGAL::hilbert_sort(order.begin(), order.end(), SortTraits(PointMap(points.data())),
+                     CGAL::Hilbert_sort_median_policy());
+  return std::vector<Index>(order.begin(), order.end());
+}
+
+// The tree's points are the samples by rank in spatial_order(): a leaf's
+// points lie together in memory.
 struct NearestSamples::Tree {
-  std::vector<K::Point_3> points;
-  std::vector<std::size_t> ids;
+  std::vector<Index> sample_of_rank;
+  std::vector<Index> rank_of_sample;
+  std::vector<K::Point_3> points;  // by rank
+  std::vector<std::size_t> ids;    // ranks
   std::unique_ptr<Search::Tree> tree;
 };
 
 NearestSamples::NearestSamples(const std::vector<Point>& samples) : tree_(new Tree) {
+  tree_->sample_of_rank = internal::spatial_order(samples);
+  tree_->rank_of_sample.resize(samples.size());
   tree_->points.reserve(samples.size());
-  for (const Point& p : samples) tree_->points.emplace_back(p.x(), p.y(), p.z());
+  for (std::size_t r = 0; r < samples.size(); ++r) {
+    const Point& p = samples[tree_->sample_of_rank[r]];
+    tree_->rank_of_sample[tree_->sample_of_rank[r]] = Index(r);
+    tree_->points.emplace_back(p.x(), p.y(), p.z());
+  }
   tree_->ids.resize(samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) tree_->ids[i] = i;
+  for (std::size_t r = 0; r < samples.size(); ++r) tree_->ids[r] = r;
   tree_->tree = std::make_unique<Search::Tree>(tree_->ids.begin(), tree_->ids.end(),
                                                Search::Tree::Splitter(),
                                                Traits(PointMap(tree_->points.data())));
@@ -39,13 +68,14 @@ NearestSamples::NearestSamples(const std::vector<Point>& samples) : tree_(new Tr
 NearestSamples::~NearestSamples() = default;
 
 std::vector<Index> NearestSamples::of(std::size_t i, unsigned k) const {
-  const Search search(*tree_->tree, tree_->points[i], k, 0, true,
+  const std::size_t rank = tree_->rank_of_sample[i];
+  const Search search(*tree_->tree, tree_->points[rank], k, 0, true,
                       Search::Distance(PointMap(tree_->points.data())));
   std::vector<Index> out;
   out.reserve(k);
   out.push_back(Index(i));
   for (const auto& hit : search)
-    if (hit.first != i) out.push_back(Index(hit.first));
+    if (hit.first != rank) out.push_back(tree_->sample_of_rank[hit.first]);
   // Another sample at i's own point (none after merging) would take i's place.
   if (out.size() > k) out.resize(k);
   return out;
@@ -68,5 +98,7 @@ std::vector<Index> NearestSamples::of(std::size_t i, unsigned k,
 }
 
 std::size_t NearestSamples::size() const { return tree_->points.size(); }
+
+const std::vector<Index>& NearestSamples::spatial_order() const { return tree_->sample_of_rank; }
 
 }  // namespace powercrust::internal

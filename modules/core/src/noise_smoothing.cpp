@@ -44,19 +44,19 @@ unsigned normal_neighbours(const std::vector<Point>& samples,
 
 // The sharpened normals of edge_sides.h for every sample, at progress `at`.
 void edge_normals(const std::vector<Point>& samples, const std::vector<std::vector<Index>>& nearest,
-                  unsigned neighbors, double at, const std::function<void(double)>& fraction,
-                  std::vector<Point>& normals) {
+                  const std::vector<Index>& order, unsigned neighbors, double at,
+                  const std::function<void(double)>& fraction, std::vector<Point>& normals) {
   const std::size_t n = samples.size();
   const unsigned count = normal_neighbours(samples, nearest, neighbors);
   normals.resize(n);
-  parallel_blocks(n, kSmoothingBlock, at, at, fraction, [&](std::size_t i) {
-    normals[i] = principal_normal(samples, nearest[i], count);
+  parallel_blocks(n, kSmoothingBlock, at, at, fraction, [&](std::size_t j) {
+    normals[order[j]] = principal_normal(samples, nearest[order[j]], count);
   });
   // Each pass reads the last one's normals only: the same on any thread count.
   std::vector<Point> sharpened(n);
   for (int pass = 0; pass < kSharpeningPasses; ++pass) {
-    parallel_blocks(n, kSmoothingBlock, at, at, fraction, [&](std::size_t i) {
-      sharpened[i] = bilateral_normal(normals, nearest[i], count);
+    parallel_blocks(n, kSmoothingBlock, at, at, fraction, [&](std::size_t j) {
+      sharpened[order[j]] = bilateral_normal(normals, nearest[order[j]], count);
     });
     normals.swap(sharpened);
   }
@@ -108,17 +108,21 @@ double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned 
   const bool first_given = nearest.size() == n;
   nearest.resize(n);
   std::vector<Point> normals;
+  // The samples move by a fraction of their spacing: one order serves
+  // every round (nearest_samples.h).
+  const std::vector<Index> order = spatial_order(samples);
   for (unsigned round = 0; round < rounds; ++round) {
     const double from = double(round) / rounds, mid = (round + 0.5) / rounds,
                  to = double(round + 1) / rounds;
     if (round > 0 || !first_given) {
       const NearestSamples tree(samples);
-      parallel_blocks(n, kSmoothingBlock, from, mid, fraction,
-                      [&](std::size_t i) { nearest[i] = tree.of(i, neighbors); });
+      parallel_blocks(n, kSmoothingBlock, from, mid, fraction, [&](std::size_t j) {
+        nearest[order[j]] = tree.of(order[j], neighbors);
+      });
     }
-    edge_normals(samples, nearest, neighbors, mid, fraction, normals);
-    parallel_blocks(n, kSmoothingBlock, mid, to, fraction, [&](std::size_t i) {
-      next[i] = smoothed(samples, nearest[i], normals);
+    edge_normals(samples, nearest, order, neighbors, mid, fraction, normals);
+    parallel_blocks(n, kSmoothingBlock, mid, to, fraction, [&](std::size_t j) {
+      next[order[j]] = smoothed(samples, nearest[order[j]], normals);
     });
     samples.swap(next);
   }

@@ -45,8 +45,10 @@ std::vector<std::uint8_t> find_outlier_samples(const std::vector<Point>& samples
   std::vector<std::uint8_t> outlier(n, 0);
   if (n <= kOutlierNeighbors) return outlier;
   std::vector<NeighbourDistances> d(n);
-  parallel_blocks(n, kOutlierBlock, 0.0, 1.0, fraction,
-                  [&](std::size_t i) { d[i] = distances_of(samples, tree, i); });
+  const std::vector<Index>& order = tree.spatial_order();
+  parallel_blocks(n, kOutlierBlock, 0.0, 1.0, fraction, [&](std::size_t j) {
+    d[order[j]] = distances_of(samples, tree, order[j]);
+  });
   double spacing = 0;
   for (const NeighbourDistances& di : d) spacing += di.mean;
   spacing /= double(n);
