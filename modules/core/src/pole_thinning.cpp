@@ -162,20 +162,36 @@ struct ThinningTest {
   }
 };
 
+// The poles by decreasing radius, equal radii by index: the order of a
+// stable sort by radius, from a sort of (radius, index) keys, which reads
+// its keys in place where the stable sort's comparisons looked up radii
+// all over memory (2M poles: 0.37 s before). The sort of millions of
+// poles is one call: the comparisons report too (a throw discards the
+// keys; the order itself does not depend on the reports).
+std::vector<std::int32_t> largest_first(const std::vector<double>& radii,
+                                        const ProgressCallback& progress) {
+  struct Key {
+    double radius;
+    std::int32_t pole;
+  };
+  std::vector<Key> keys(radii.size());
+  for (std::size_t p = 0; p < radii.size(); ++p)  // NaN last: a strict weak order
+    keys[p] = {std::isnan(radii[p]) ? -HUGE_VAL : radii[p], static_cast<std::int32_t>(p)};
+  ProgressTicker sorting(progress, Phase::Poles, 0.91, 0.91, 1, std::size_t(1) << 22);
+  std::sort(keys.begin(), keys.end(), [&](const Key& a, const Key& b) {
+    sorting.step();
+    return a.radius > b.radius || (a.radius == b.radius && a.pole < b.pole);
+  });
+  std::vector<std::int32_t> order(keys.size());
+  for (std::size_t k = 0; k < keys.size(); ++k) order[k] = keys[k].pole;
+  return order;
+}
+
 // Per pole: itself if kept, else the kept pole that stands in for it.
 std::vector<std::int32_t> find_containers(const PoleSet& poles, const std::vector<Point>& samples,
                                           double factor, const ProgressCallback& progress) {
   const std::size_t n = poles.size();
-  std::vector<std::int32_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  // The sort of millions of poles is one call of about a second: the
-  // comparisons report too (a throw leaves `order` unspecified, and it is
-  // discarded; the sorted order itself does not depend on the reports).
-  ProgressTicker sorting(progress, Phase::Poles, 0.91, 0.91, 1, std::size_t(1) << 22);
-  std::stable_sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
-    sorting.step();
-    return poles.radii[a] > poles.radii[b];
-  });
+  const std::vector<std::int32_t> order = largest_first(poles.radii, progress);
   if (progress) progress(Phase::Poles, 0.92);
   ProgressTicker ticker(progress, Phase::Poles, 0.92, 0.98, n, kLoopStride);
   const ThinningTest test{poles, samples, factor};
