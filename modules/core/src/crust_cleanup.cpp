@@ -212,23 +212,31 @@ Cell cell_of(const Point& p, double side) {
 }
 
 // Vertices with another vertex at most gap away. Vertices sorted by cube
-// of side gap; each looks in the 27 cubes around its own. (A sweep along
-// one axis would be quadratic on a flat face perpendicular to it.)
+// of side gap; each looks in the 27 cubes around its own, as 9 runs of 3
+// cubes consecutive in the sort (one search each, not 27), and stops at
+// the first vertex found. (A sweep along one axis would be quadratic on a
+// flat face perpendicular to it.)
 std::vector<std::uint8_t> vertices_near_others(const std::vector<Point>& vertices, double gap,
                                                ProgressTicker& ticker) {
   std::vector<std::pair<Cell, Index>> sorted(vertices.size());
   for (Index v = 0; v < vertices.size(); ++v) sorted[v] = {cell_of(vertices[v], gap), v};
   std::sort(sorted.begin(), sorted.end());
   std::vector<std::uint8_t> near(vertices.size(), 0);
+  auto has_near = [&](const Cell& cell, Index v) {
+    for (int d = 0; d < 9; ++d) {
+      const Cell first{cell[0] + d % 3 - 1, cell[1] + d / 3 - 1, cell[2] - 1};
+      auto it = std::lower_bound(sorted.begin(), sorted.end(), std::make_pair(first, Index{0}));
+      for (; it != sorted.end() && it->first[0] == first[0] && it->first[1] == first[1] &&
+             it->first[2] <= cell[2] + 1;
+           ++it)
+        if (it->second != v && (vertices[it->second] - vertices[v]).squaredNorm() <= gap * gap)
+          return true;
+    }
+    return false;
+  };
   for (const auto& [cell, v] : sorted) {
     ticker.step();
-    for (int d = 0; d < 27; ++d) {
-      const Cell other{cell[0] + d % 3 - 1, cell[1] + d / 3 % 3 - 1, cell[2] + d / 9 - 1};
-      auto it = std::lower_bound(sorted.begin(), sorted.end(), std::make_pair(other, Index{0}));
-      for (; it != sorted.end() && it->first == other; ++it)
-        if (it->second != v && (vertices[it->second] - vertices[v]).squaredNorm() <= gap * gap)
-          near[v] = 1;
-    }
+    near[v] = has_near(cell, v);
   }
   return near;
 }
