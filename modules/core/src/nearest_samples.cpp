@@ -2,6 +2,7 @@
 #include "internal/nearest_samples.h"
 
 #include <algorithm>
+#include <utility>
 
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
@@ -48,8 +49,12 @@ struct NearestSamples::Tree {
   std::unique_ptr<Search::Tree> tree;
 };
 
-NearestSamples::NearestSamples(const std::vector<Point>& samples) : tree_(new Tree) {
-  tree_->sample_of_rank = internal::spatial_order(samples);
+NearestSamples::NearestSamples(const std::vector<Point>& samples)
+    : NearestSamples(samples, internal::spatial_order(samples)) {}
+
+NearestSamples::NearestSamples(const std::vector<Point>& samples, std::vector<Index> order)
+    : tree_(new Tree) {
+  tree_->sample_of_rank = std::move(order);
   tree_->rank_of_sample.resize(samples.size());
   tree_->points.reserve(samples.size());
   for (std::size_t r = 0; r < samples.size(); ++r) {

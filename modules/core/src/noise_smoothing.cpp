@@ -109,13 +109,13 @@ double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned 
   nearest.resize(n);
   std::vector<Point> normals;
   // The samples move by a fraction of their spacing: one order serves
-  // every round (nearest_samples.h).
+  // every round's queries and its tree (nearest_samples.h).
   const std::vector<Index> order = spatial_order(samples);
   for (unsigned round = 0; round < rounds; ++round) {
     const double from = double(round) / rounds, mid = (round + 0.5) / rounds,
                  to = double(round + 1) / rounds;
     if (round > 0 || !first_given) {
-      const NearestSamples tree(samples);
+      const NearestSamples tree(samples, order);
       parallel_blocks(n, kSmoothingBlock, from, mid, fraction, [&](std::size_t j) {
         nearest[order[j]] = tree.of(order[j], neighbors);
       });
