@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // powercrust: one point file in, the power crust (a watertight solid) and
 // its medial axis out.
+#include <chrono>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -11,19 +13,21 @@
 #include "interrupt.h"
 #include "memory_limit.h"
 #include "options_cli.h"
+#include "powercrust/mesh/atomic_file.h"
 #include "powercrust/mesh/mesh_io.h"
 #include "powercrust/mesh/point_io.h"
 #include "powercrust/mesh/poly_mesh.h"
 #include "powercrust/reconstruct.h"
 #include "powercrust/surface_check.h"
 #include "report_outputs.h"
+#include "run_json.h"
 #include "run_summary.h"
 #include "terminal_progress.h"
 
 namespace {
 
 struct Arguments {
-  std::string input, output, medial_axis;
+  std::string input, output, medial_axis, json;
   bool quiet = false;
   powercrust::app::InputOptions input_options;
   powercrust::app::ReportOutputs report;
@@ -36,6 +40,9 @@ void add_arguments(CLI::App& cli, Arguments& a) {
   cli.add_option("-o,--output", a.output, "The solid: .ply, .om, .off, .obj or .stl")->required();
   cli.add_option("--mat", a.medial_axis, "The medial axis (power shape): .ply, .om or .off");
   cli.add_flag("-q,--quiet", a.quiet, "Print nothing but errors");
+  cli.add_option("--json", a.json,
+                 "Also write the summary as JSON here: counts, noise estimate and choice, "
+                 "options used, topology, handles, phase times");
   powercrust::app::add_report_options(cli, a.report);
   powercrust::app::add_input_options(cli, a.input_options);
   powercrust::app::add_algorithm_options(cli, a.options);
@@ -52,10 +59,26 @@ void write_pictures(const Arguments& a, const powercrust::Result& result,
   powercrust::app::write_report_outputs(a.report, result, solid, content);
 }
 
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The files a run writes, in the order it writes them, the summary last.
+std::vector<std::string> outputs_of(const Arguments& a) {
+  std::vector<std::string> files{a.output};
+  for (const std::string* f : {&a.medial_axis, &a.report.report, &a.report.snapshot, &a.json})
+    if (!f->empty()) files.push_back(*f);
+  return files;
+}
+
 int run(const Arguments& a) {
   namespace pm = powercrust::mesh;
+  const Clock::time_point start = Clock::now();
   pm::check_mesh_output(a.output);
   if (!a.medial_axis.empty()) pm::check_mesh_output(a.medial_axis);
+  if (!a.json.empty()) powercrust::app::check_json_output(a.json);
   powercrust::app::check_report_outputs(a.report);
   powercrust::app::TerminalProgress progress(a.quiet);
 
@@ -70,6 +93,7 @@ int run(const Arguments& a) {
   const powercrust::Result result = powercrust::app::interruptible(
       [&] { return powercrust::reconstruct(cloud.points, a.options, progress.callback()); });
 
+  const Clock::time_point writing = Clock::now();
   pm::BuildReport report;
   const pm::PolyMesh solid = pm::crust_mesh(result, &report);
   pm::write_mesh(solid, a.output);
@@ -77,6 +101,13 @@ int run(const Arguments& a) {
   write_pictures(a, result, solid);
 
   const auto topology = powercrust::check_surface(result.crust.faces, result.crust.vertices.size());
+  if (!a.json.empty()) {
+    powercrust::app::RunJsonInput run{a.input, cloud.points.size() + cloud.skipped_nonfinite,
+                                      cloud.skipped_nonfinite, outputs_of(a), 0, 0};
+    run.write_seconds = seconds_since(writing);
+    run.total_seconds = seconds_since(start);
+    pm::write_text_file(powercrust::app::run_json(run, result, topology), a.json);
+  }
   if (!a.quiet) powercrust::app::print_summary(result, topology, stderr);
   return powercrust::app::solid_exit_code("powercrust", topology, result.stats);
 }

@@ -2,7 +2,6 @@
 #include "output_files.h"
 
 #include <filesystem>
-#include <fstream>
 
 #include "powercrust/error.h"
 #include "powercrust/mesh/atomic_file.h"
@@ -20,15 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace pm = powercrust::mesh;
-
-void write_text(const std::string& text, const std::string& path) {
-  pm::AtomicFile file(path);
-  std::ofstream out(file.temp_path());
-  out << text;
-  out.close();
-  if (!out) throw powercrust::Error("cannot write " + path);
-  file.commit();
-}
 
 // Runs write(path) for each path; on a failure removes those done, rethrows.
 template <typename Write>
@@ -85,7 +75,7 @@ void write_outputs(const Plan& plan, const powercrust::Result& result, const pm:
               [&](const std::string& path) { pm::write_mesh(medial_axis, path); });
   if (!plan.conf_out.empty())
     write_all({plan.conf_out}, done,
-              [&](const std::string& path) { write_text(conf_of(plan, summary), path); });
+              [&](const std::string& path) { pm::write_text_file(conf_of(plan, summary), path); });
   if (!plan.samples.empty())
     write_all({plan.samples}, done, [&](const std::string& path) {
       powercrust::mesh::write_point_file(result.samples, path);
@@ -107,7 +97,7 @@ void write_outputs(const Plan& plan, const powercrust::Result& result, const pm:
   summary.total_seconds = std::chrono::duration<double>(now - start).count();
   if (!plan.json.empty())
     write_all({plan.json}, done,
-              [&](const std::string& path) { write_text(summary_json(summary), path); });
+              [&](const std::string& path) { pm::write_text_file(summary_json(summary), path); });
 }
 
 }  // namespace scan2solid::app

@@ -1,40 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// summary_json: a tiny hand-written JSON writer (no JSON library in the
-// dependency list, and the summary is flat enough).
-#include <cmath>
-#include <cstdio>
+// summary_json: the run summary as JSON, written by hand (no JSON library
+// in the dependency list, and the summary is flat enough).
 #include <sstream>
 
+#include "powercrust/report/json_text.h"
 #include "summary.h"
 
 namespace scan2solid {
 namespace {
 
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\')
-      out += '\\', out += c;
-    else if (static_cast<unsigned char>(c) < 0x20) {
-      char escape[8];
-      std::snprintf(escape, sizeof escape, "\\u%04x", c);
-      out += escape;
-    } else
-      out += c;
-  }
-  return out + "\"";
-}
-
-std::string number(double value) {
-  if (!std::isfinite(value)) return "null";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.9g", value);
-  return text;
-}
+using powercrust::report::json_number;
+using powercrust::report::json_string;
 
 std::string strings(const std::vector<std::string>& list) {
   std::string out = "[";
-  for (std::size_t i = 0; i < list.size(); ++i) out += (i ? ", " : "") + quoted(list[i]);
+  for (std::size_t i = 0; i < list.size(); ++i) out += (i ? ", " : "") + json_string(list[i]);
   return out + "]";
 }
 
@@ -46,19 +26,19 @@ std::string pose(const Pose& p) {
   const Eigen::Vector3d t = p.translation();
   std::string out = "[";
   const double v[7] = {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()};
-  for (int i = 0; i < 7; ++i) out += (i ? ", " : "") + number(v[i]);
+  for (int i = 0; i < 7; ++i) out += (i ? ", " : "") + json_number(v[i]);
   return out + "]";
 }
 
 void write_pose_graph(std::ostream& out, const PipelineReport& r) {
   if (!r.poses_searched) return;
   out << "  \"pose_search\": {\"pairs_tried\": " << r.pairs_tried
-      << ", \"feature_voxel\": " << number(r.feature_voxel) << ", \"pairs_kept\": [";
+      << ", \"feature_voxel\": " << json_number(r.feature_voxel) << ", \"pairs_kept\": [";
   for (std::size_t i = 0; i < r.pairs_kept.size(); ++i) {
     const PairEdge& e = r.pairs_kept[i];
-    out << (i ? ", " : "") << "{\"source\": " << quoted(r.scans[e.source].name)
-        << ", \"target\": " << quoted(r.scans[e.target].name)
-        << ", \"overlap\": " << number(e.overlap) << ", \"residual\": " << number(e.residual)
+    out << (i ? ", " : "") << "{\"source\": " << json_string(r.scans[e.source].name)
+        << ", \"target\": " << json_string(r.scans[e.target].name)
+        << ", \"overlap\": " << json_number(e.overlap) << ", \"residual\": " << json_number(e.residual)
         << "}";
   }
   out << "]},\n";
@@ -68,20 +48,20 @@ void write_scans(std::ostream& out, const PipelineReport& r) {
   out << "  \"scans\": [\n";
   for (std::size_t i = 0; i < r.scans.size(); ++i) {
     const ScanSummary& s = r.scans[i];
-    out << "    {\"name\": " << quoted(s.name) << ", \"points\": " << s.points_read
+    out << "    {\"name\": " << json_string(s.name) << ", \"points\": " << s.points_read
         << ", \"kept\": " << s.points_kept << ", \"neighbours\": " << s.alignment.neighbours.size()
-        << ", \"residual_before\": " << number(s.alignment.residual_before)
-        << ", \"residual_after\": " << number(s.alignment.residual_after)
-        << ", \"overlap_after\": " << number(s.alignment.overlap_after)
-        << ", \"moved\": " << number(s.alignment.moved)
+        << ", \"residual_before\": " << json_number(s.alignment.residual_before)
+        << ", \"residual_after\": " << json_number(s.alignment.residual_after)
+        << ", \"overlap_after\": " << json_number(s.alignment.overlap_after)
+        << ", \"moved\": " << json_number(s.alignment.moved)
         << ", \"left_out\": " << (s.left_out ? "true" : "false")
         << ", \"pose_searched\": " << (s.pose_searched ? "true" : "false")
         << ", \"placed_against\": "
-        << (s.pose_searched && !s.left_out ? quoted(r.scans[s.placed_against].name) : "null")
+        << (s.pose_searched && !s.left_out ? json_string(r.scans[s.placed_against].name) : "null")
         << ", \"given_pose\": " << pose(s.given) << ", \"found_pose\": " << pose(s.found)
         << ", \"pose\": " << pose(s.pose)
-        << ", \"rotation_to_given_degrees\": " << number(s.rotation_to_given)
-        << ", \"offset_to_given\": " << number(s.offset_to_given) << "}"
+        << ", \"rotation_to_given_degrees\": " << json_number(s.rotation_to_given)
+        << ", \"offset_to_given\": " << json_number(s.offset_to_given) << "}"
         << (i + 1 < r.scans.size() ? "," : "") << "\n";
   }
   out << "  ],\n";
@@ -89,9 +69,9 @@ void write_scans(std::ostream& out, const PipelineReport& r) {
 
 void write_points(std::ostream& out, const PipelineReport& r) {
   out << "  \"points_read\": " << r.points_read << ",\n  \"points_kept\": " << r.points_kept
-      << ",\n  \"points_merged\": " << r.points_merged << ",\n  \"spacing\": " << number(r.spacing)
-      << ",\n  \"merge_leaf\": " << number(r.leaf)
-      << ",\n  \"merged_spacing\": " << number(r.merged_spacing)
+      << ",\n  \"points_merged\": " << r.points_merged << ",\n  \"spacing\": " << json_number(r.spacing)
+      << ",\n  \"merge_leaf\": " << json_number(r.leaf)
+      << ",\n  \"merged_spacing\": " << json_number(r.merged_spacing)
       << ",\n  \"registration\": {\"global\": \"" << global_method_name(r.global)
       << "\", \"normals_read\": " << r.normals_given
       << ", \"normals_fitted\": " << r.normals_fitted << "},\n";
@@ -111,15 +91,15 @@ void write_crust(std::ostream& out, const CrustSummary& c) {
       << ", \"self_intersections_found\": " << c.self_intersections_found
       << ", \"self_intersections_left\": " << c.self_intersections_left << "},\n";
   out << "  \"noise\": {\"measured\": " << (c.noise.measured ? "true" : "false")
-      << ", \"level\": " << number(c.noise.level)
-      << ", \"outlier_fraction\": " << number(c.noise.outlier_fraction)
-      << ", \"lambda\": " << number(c.noise_lambda)
-      << ", \"outlier_factor\": " << number(c.outlier_factor)
+      << ", \"level\": " << json_number(c.noise.level)
+      << ", \"outlier_fraction\": " << json_number(c.noise.outlier_fraction)
+      << ", \"lambda\": " << json_number(c.noise_lambda)
+      << ", \"outlier_factor\": " << json_number(c.outlier_factor)
       << ", \"smoothing_neighbors\": " << c.smoothing_neighbors << "},\n";
 }
 
 std::string point(const powercrust::Point& p) {
-  return "[" + number(p.x()) + ", " + number(p.y()) + ", " + number(p.z()) + "]";
+  return "[" + json_number(p.x()) + ", " + json_number(p.y()) + ", " + json_number(p.z()) + "]";
 }
 
 // "handles": [{"kind": "bridge", "center": [...], "radius": r, "spacings": s,
@@ -131,11 +111,11 @@ void write_handles(std::ostream& out, const CrustSummary& c, const PipelineRepor
     const HandleSupport& h = c.handles[i];
     out << (i ? ",\n    " : "\n    ") << "{\"kind\": "
         << (h.site.kind == powercrust::HandleSite::Kind::Bridge ? "\"bridge\"" : "\"tunnel\"")
-        << ", \"center\": " << point(h.site.center) << ", \"radius\": " << number(h.site.radius)
-        << ", \"spacings\": " << number(h.site.size) << ", \"loops\": " << h.site.loops << ", \"points_in_reach\": " << h.points
+        << ", \"center\": " << point(h.site.center) << ", \"radius\": " << json_number(h.site.radius)
+        << ", \"spacings\": " << json_number(h.site.size) << ", \"loops\": " << h.site.loops << ", \"points_in_reach\": " << h.points
         << ", \"scans\": [";
     for (std::size_t k = 0; k < h.scans.size(); ++k)
-      out << (k ? ", " : "") << "{\"scan\": " << quoted(r.scans[h.scans[k].scan].name)
+      out << (k ? ", " : "") << "{\"scan\": " << json_string(r.scans[h.scans[k].scan].name)
           << ", \"points\": " << h.scans[k].points << "}";
     out << "]}";
   }
@@ -145,21 +125,21 @@ void write_handles(std::ostream& out, const CrustSummary& c, const PipelineRepor
 void write_times(std::ostream& out, const RunSummary& s) {
   out << "  \"seconds\": {";
   for (int i = 0; i < kStageCount; ++i)
-    out << quoted(stage_name(Stage(i))) << ": " << number(s.pipeline.stage_seconds[i]) << ", ";
+    out << json_string(stage_name(Stage(i))) << ": " << json_number(s.pipeline.stage_seconds[i]) << ", ";
   if (s.has_crust) {
     for (int i = 0; i < powercrust::kPhaseCount; ++i)
-      out << quoted(std::string("crust ") + powercrust::phase_name(powercrust::Phase(i))) << ": "
-          << number(s.crust.phase_seconds[std::size_t(i)]) << ", ";
-    out << "\"writing\": " << number(s.write_seconds) << ", ";
+      out << json_string(std::string("crust ") + powercrust::phase_name(powercrust::Phase(i))) << ": "
+          << json_number(s.crust.phase_seconds[std::size_t(i)]) << ", ";
+    out << "\"writing\": " << json_number(s.write_seconds) << ", ";
   }
-  out << "\"total\": " << number(s.total_seconds) << "},\n";
+  out << "\"total\": " << json_number(s.total_seconds) << "},\n";
 }
 
 }  // namespace
 
 std::string summary_json(const RunSummary& s) {
   std::ostringstream out;
-  out << "{\n  \"input\": " << quoted(s.input) << ",\n";
+  out << "{\n  \"input\": " << json_string(s.input) << ",\n";
   write_scans(out, s.pipeline);
   write_pose_graph(out, s.pipeline);
   write_points(out, s.pipeline);

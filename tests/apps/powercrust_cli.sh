@@ -49,6 +49,7 @@ expect_failure too-few-smoothing-neighbours "$work/sphere.xyz" -o "$work/out/a.p
 expect_failure bad-noise-value "$work/sphere.xyz" -o "$work/out/a.ply" --noise=loud
 expect_failure negative-outlier-factor "$work/sphere.xyz" -o "$work/out/a.ply" --outliers -1
 expect_failure missing-output-dir "$work/sphere.xyz" -o "$work/out/no/such/dir/a.ply"
+expect_failure missing-json-dir "$work/sphere.xyz" -o "$work/out/a.ply" --json "$work/out/no/dir/a.json"
 
 if "$app" "$work/sphere.xyz" -o "$work/out/s.ply" --mat "$work/out/m.ply" --quiet 2>"$work/stderr" &&
    [ -s "$work/out/s.ply" ] && [ -s "$work/out/m.ply" ] && [ ! -s "$work/stderr" ] &&
@@ -95,5 +96,47 @@ if "$app" "$work/sphere.xyz" -o "$work/out/sharp.ply" --sharp 2>"$work/stderr" &
   echo "ok   sharp: the noise test and the sharp-corner pass reported, no smoothing"
 else
   echo "FAIL sharp"; cat "$work/stderr"; failures=$((failures + 1))
+fi
+# --json: the summary as numbers that agree with the printed one. A torus
+# (tube 0.4 around a circle of radius 1) keeps its one handle: one bridge and
+# one tunnel located; the noisy sphere reports the noise handling chosen.
+awk 'BEGIN { srand(9); for (i = 0; i < 4000; i++) { u = 6.283185307*rand(); v = 6.283185307*rand();
+     printf "%.9f %.9f %.9f\n", (1+0.4*cos(v))*cos(u), (1+0.4*cos(v))*sin(u), 0.4*sin(v) } }' \
+  >"$work/torus.xyz"
+check_json() {  # check_json NAME JSON STDERR PYTHON-ASSERTIONS
+  python3 - "$2" "$3" <<PY
+import json, re, sys
+d = json.load(open(sys.argv[1]))
+printed = open(sys.argv[2]).read()
+genus = int(re.search(r"genus (-?[0-9]+), ([0-9]+) component", printed).group(1))
+assert d["crust"]["genus"] == genus, (d["crust"]["genus"], genus)
+assert d["crust"]["valid"] and d["crust"]["closed_2_manifold"] and d["crust"]["oriented"]
+assert d["samples"] <= d["points_read"]
+import os
+assert all(os.path.getsize(f) > 0 for f in d["outputs"]), d["outputs"]
+$4
+PY
+}
+if "$app" "$work/torus.xyz" -o "$work/out/t.ply" --locate-handles --json "$work/out/t.json" \
+     2>"$work/stderr" &&
+   check_json torus "$work/out/t.json" "$work/stderr" '
+assert d["crust"]["genus"] == 1 and d["crust"]["components"] == 1
+kinds = sorted(h["kind"] for h in d["handles"])
+assert kinds == ["bridge", "tunnel"], kinds
+assert all(h["spacings"] > d["options"]["handle_factor"] for h in d["handles"])
+assert d["noise"]["measured"] and d["noise"]["lambda"] == 0'; then
+  echo "ok   json torus: genus 1, one bridge and one tunnel located, clean"
+else
+  echo "FAIL json torus"; cat "$work/stderr"; failures=$((failures + 1))
+fi
+if "$app" "$work/noisy.xyz" -o "$work/out/j.ply" --json "$work/out/j.json" 2>"$work/stderr" &&
+   check_json noisy "$work/out/j.json" "$work/stderr" '
+n = d["noise"]
+assert n["measured"] and n["lambda"] == 0.2 and n["smoothing_neighbors"] > 0, n
+assert n["samples_smoothed"] > 0 and d["poles"]["discarded_noise"] > 0, n
+assert "handles" not in d'; then
+  echo "ok   json noisy: the noise estimate and the smoothing chosen"
+else
+  echo "FAIL json noisy"; cat "$work/stderr"; failures=$((failures + 1))
 fi
 exit $((failures > 0))

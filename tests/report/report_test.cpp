@@ -8,11 +8,11 @@
 #include <sstream>
 
 #include "base64.h"
-#include "json_text.h"
 #include "page_markers.h"
 #include "page_mesh.h"
 #include "powercrust/reconstruct.h"
 #include "powercrust/report/html_report.h"
+#include "powercrust/report/json_text.h"
 #include "shapes.h"
 #include "vertex_clustering.h"
 
@@ -30,11 +30,11 @@ TEST(ReportBase64, MatchesRfc4648Vectors) {
 }
 
 TEST(ReportJsonText, CannotCloseTheScriptElement) {
-  const std::string s = pri::json_string("a\"b</script><x>&\n");
+  const std::string s = pr::json_string("a\"b</script><x>&\n");
   EXPECT_EQ(s.find('<'), std::string::npos);
   EXPECT_EQ(s, "\"a\\\"b\\u003c/script\\u003e\\u003cx\\u003e\\u0026\\u000a\"");
-  EXPECT_EQ(pri::json_number(std::nan("")), "null");
-  EXPECT_EQ(pri::json_number(0.25), "0.25");
+  EXPECT_EQ(pr::json_number(std::nan("")), "null");
+  EXPECT_EQ(pr::json_number(0.25), "0.25");
 }
 
 // An n x n grid of unit squares, two triangles each, value = x.

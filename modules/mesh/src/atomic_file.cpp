@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <system_error>
 
 #include "path_util.h"
@@ -104,6 +105,15 @@ void AtomicFile::commit() {
   committed_ = true;
   internal::unregister_temp(slot_);
   slot_ = -1;
+}
+
+void write_text_file(const std::string& text, const std::string& path) {
+  AtomicFile file(path);
+  std::ofstream out(file.temp_path(), std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) cannot_write(path, "write failed");
+  file.commit();
 }
 
 void install_interrupt_cleanup() {

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "json_text.h"
+#include "powercrust/report/json_text.h"
 
 #include <cmath>
 #include <cstdio>
 
-namespace powercrust::report::internal {
+namespace powercrust::report {
 
 std::string json_string(const std::string& text) {
   std::string out = "\"";
@@ -31,4 +31,4 @@ std::string json_number(double value) {
   return text;
 }
 
-}  // namespace powercrust::report::internal
+}  // namespace powercrust::report

@@ -6,10 +6,10 @@
 #include <cstdio>
 
 #include "base64.h"
-#include "json_text.h"
 #include "page_markers.h"
 #include "page_mesh.h"
 #include "powercrust/mesh/surface_report.h"
+#include "powercrust/report/json_text.h"
 #include "run_summary_rows.h"
 #include "vertex_clustering.h"
 

@@ -35,6 +35,10 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+// Writes `text` to `path` through an AtomicFile (summaries, .conf files).
+// Throws powercrust::Error("cannot write PATH...") on failure.
+void write_text_file(const std::string& text, const std::string& path);
+
 // Installs SIGINT and SIGTERM handlers that delete every live AtomicFile's
 // temporary file and then exit with status 130. The apps call this once at
 // start; calling it again is harmless.
