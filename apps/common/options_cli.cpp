@@ -2,6 +2,7 @@
 #include "options_cli.h"
 
 #include <exception>
+#include <map>
 #include <string>
 
 namespace powercrust::app {
@@ -57,6 +58,15 @@ void parse_noise(const std::string& value, Options& o) {
   o.noise_lambda = lambda;
 }
 
+void parse_normals(const std::string& value, Options& o) {
+  const std::map<std::string, Options::NormalUse> names{
+      {"auto", Options::NormalUse::Auto}, {"on", Options::NormalUse::On}, {"off", Options::NormalUse::Off}};
+  const auto found = names.find(value);
+  if (found == names.end())
+    throw CLI::ValidationError("--normals", "'" + value + "' is not auto, on or off");
+  o.normal_use = found->second;
+}
+
 // An option whose value may be left out: alone it means `alone`.
 CLI::Option* add_optional_value(CLI::App& cli, const char* name, double& field, const char* alone,
                                 const char* help_before, const char* help_after) {
@@ -93,6 +103,11 @@ void add_practical_options(CLI::App& cli, Options& o) {
                      "FACTOR x the sample spacing (alone: ",
                      ")")
       ->check(CLI::PositiveNumber);
+  cli.add_option_function<std::string>(
+         "--normals", [&o](const std::string& value) { parse_normals(value, o); },
+         "The input's oriented normals as labeling evidence: auto (used when they agree with "
+         "the labeling, flipped when they point inward, else ignored), on, off")
+      ->default_str("auto");
   cli.add_flag("!--no-settle-labels", o.settle_labels,
                "Keep the labels of Fig. 8 as they fall, without letting each pole take the "
                "label its neighbours' evidence votes for (default: settled)");

@@ -51,6 +51,16 @@ std::string noise(const Result& r) {
       .str();
 }
 
+std::string normals(const NormalCheck& n) {
+  return Object()
+      .count("samples", n.samples)
+      .count("pairs", n.pairs)
+      .real("agreement", n.agreement)
+      .flag("used", n.used)
+      .flag("flipped", n.flipped)
+      .str();
+}
+
 // The options that decide the output (the thread count does not).
 std::string options(const Options& o) {
   return Object()
@@ -64,6 +74,9 @@ std::string options(const Options& o) {
       .real("simplify_epsilon", o.simplify_epsilon)
       .real("simplify_delta", o.simplify_delta)
       .flag("settle_labels", o.settle_labels)
+      .text("normal_use", o.normal_use == Options::NormalUse::Auto ? "auto"
+                       : o.normal_use == Options::NormalUse::On ? "on"
+                                                              : "off")
       .real("handle_factor", o.handle_factor)
       .real("min_component_volume", o.min_component_volume)
       .flag("keep_voids", o.keep_voids)
@@ -166,6 +179,7 @@ std::string run_json(const RunJsonInput& run, const Result& r, const SurfaceTopo
       .count("samples", s.samples)
       .count("duplicates_merged", s.duplicates_merged)
       .raw("noise", noise(r))
+      .raw("normals", normals(r.normals))
       .raw("options", options(r.options_used))
       .raw("poles", poles(s))
       .raw("repairs", repairs(s))

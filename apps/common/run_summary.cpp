@@ -62,6 +62,14 @@ std::string noise_estimate_line(const Result& r) {
   return text;
 }
 
+std::string normals_line(const NormalCheck& n) {
+  char text[200];
+  std::snprintf(text, sizeof text, "normals           %zu samples, %.1f%% agree with the labeling: %s",
+                n.samples, 100.0 * n.agreement,
+                n.used ? (n.flipped ? "used, flipped" : "used") : "ignored");
+  return text;
+}
+
 std::vector<std::string> practical_part_report(const Result& r) {
   const Statistics& s = r.stats;
   const Options& o = r.options_used;
@@ -81,6 +89,7 @@ std::vector<std::string> practical_part_report(const Result& r) {
   if (o.sharp_corners)
     lines.push_back(line("sharp corners     %zu second poles dropped (labeled as the first)",
                          s.poles_same_side));
+  if (r.normals.samples > 0) lines.push_back(normals_line(r.normals));
   if (o.settle_labels)
     lines.push_back(line("settled labels    %zu poles relabeled", s.labels_settled));
   if (o.handle_factor > 0)

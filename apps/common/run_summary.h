@@ -18,6 +18,8 @@ namespace powercrust::app {
 // "noise estimate    level 0.45, outliers 0% of 20000 samples: the test (lambda 0.2)".
 std::vector<std::string> practical_part_report(const Result& result);
 std::string noise_estimate_line(const Result& result);
+// "normals           60000 samples, 97.1% agree with the labeling: used"
+std::string normals_line(const NormalCheck& normals);
 
 // How many loops the solid keeps and how thin the thinnest is, e.g.
 // "handles kept      2 bridges (thinnest 4.1 spacings), 2 tunnels (6.3)".

@@ -35,7 +35,9 @@ struct Arguments {
 };
 
 void add_arguments(CLI::App& cli, Arguments& a) {
-  cli.add_option("INPUT", a.input, "Point file: .xyz/.txt/.pts (x y z per line) or .ply")
+  cli.add_option("INPUT", a.input,
+                 "Point file: .xyz/.txt/.pts (x y z [nx ny nz] per line) or .ply (normals, if "
+                 "any, see --normals)")
       ->required();
   cli.add_option("-o,--output", a.output, "The solid: .ply, .om, .off, .obj or .stl")->required();
   cli.add_option("--mat", a.medial_axis, "The medial axis (power shape): .ply, .om or .off");
@@ -91,7 +93,10 @@ int run(const Arguments& a) {
   // Ctrl-C cancels the library run (interrupt.h); later, it removes the
   // half-written output.
   const powercrust::Result result = powercrust::app::interruptible(
-      [&] { return powercrust::reconstruct(cloud.points, a.options, progress.callback()); });
+      [&] {
+        return powercrust::reconstruct_with_normals(cloud.points, cloud.normals, a.options,
+                                                    progress.callback());
+      });
 
   const Clock::time_point writing = Clock::now();
   pm::BuildReport report;

@@ -14,6 +14,7 @@ powercrust_module_library(core
   src/power_diagram.cpp
   src/label_evidence.cpp
   src/labeling.cpp
+  src/normal_evidence.cpp
   src/label_settling.cpp
   src/small_handle_removal.cpp
   src/thin_handle_removal.cpp

@@ -49,6 +49,7 @@ expect_failure too-few-smoothing-neighbours "$work/sphere.xyz" -o "$work/out/a.p
 expect_failure bad-noise-value "$work/sphere.xyz" -o "$work/out/a.ply" --noise=loud
 expect_failure negative-outlier-factor "$work/sphere.xyz" -o "$work/out/a.ply" --outliers -1
 expect_failure missing-output-dir "$work/sphere.xyz" -o "$work/out/no/such/dir/a.ply"
+expect_failure bad-normals-value "$work/sphere.xyz" -o "$work/out/a.ply" --normals sometimes
 expect_failure missing-json-dir "$work/sphere.xyz" -o "$work/out/a.ply" --json "$work/out/no/dir/a.json"
 
 if "$app" "$work/sphere.xyz" -o "$work/out/s.ply" --mat "$work/out/m.ply" --quiet 2>"$work/stderr" &&
@@ -138,5 +139,21 @@ assert "handles" not in d'; then
   echo "ok   json noisy: the noise estimate and the smoothing chosen"
 else
   echo "FAIL json noisy"; cat "$work/stderr"; failures=$((failures + 1))
+fi
+# Columns 4-6 are normals: outward ones are used, inward ones flipped,
+# --normals off ignores them; a file without normals reports none.
+awk '{ print $1, $2, $3, $1, $2, $3 }' "$work/sphere.xyz" >"$work/outward.xyz"
+awk '{ print $1, $2, $3, -$1, -$2, -$3 }' "$work/sphere.xyz" >"$work/inward.xyz"
+if "$app" "$work/outward.xyz" -o "$work/out/no.ply" 2>"$work/stderr" &&
+   grep -q '^normals .* 3000 samples, .*: used$' "$work/stderr" &&
+   "$app" "$work/inward.xyz" -o "$work/out/ni.ply" 2>"$work/stderr" &&
+   grep -q '^normals .*: used, flipped$' "$work/stderr" &&
+   "$app" "$work/outward.xyz" -o "$work/out/nf.ply" --normals off 2>"$work/stderr" &&
+   grep -q '^normals .*: ignored$' "$work/stderr" &&
+   "$app" "$work/sphere.xyz" -o "$work/out/nn.ply" 2>"$work/stderr" &&
+   ! grep -q '^normals ' "$work/stderr"; then
+  echo "ok   normals: used, flipped when inward, ignored when off, none without"
+else
+  echo "FAIL normals"; cat "$work/stderr"; failures=$((failures + 1))
 fi
 exit $((failures > 0))

@@ -123,6 +123,37 @@ TEST(pcl_power_crust_input, NaNPointsOfANonDenseCloudAreSkipped) {
   EXPECT_EQ(reconstruct(holey), reconstruct(cloud));
 }
 
+// A point type with normals hands them to the library, indexed and
+// filtered like the points: on the sphere, outward normals are checked and
+// used, and setNormalUse(Off) ignores them; PointXYZ has none.
+TEST(pcl_power_crust_input, PointNormalCloudsGiveTheirNormals) {
+  pcl::PointCloud<pcl::PointNormal>::Ptr cloud(new pcl::PointCloud<pcl::PointNormal>);
+  for (const Point& p : sphere()) {
+    pcl::PointNormal q;
+    q.getVector3fMap() = p.cast<float>();
+    q.getNormalVector3fMap() = p.normalized().cast<float>();
+    cloud->push_back(q);
+  }
+  pcl::PowerCrust<pcl::PointNormal> pc;
+  EXPECT_EQ(pc.getNormalUse(), Options::NormalUse::Auto);
+  pc.setInputCloud(cloud);
+  pcl::PolygonMesh mesh;
+  pc.reconstruct(mesh);
+  ASSERT_NE(pc.getResult(), nullptr) << pc.getLastError();
+  EXPECT_EQ(pc.getResult()->normals.samples, sphere().size());
+  EXPECT_TRUE(pc.getResult()->normals.used);
+  EXPECT_TRUE(topology(mesh).closed_oriented_manifold());
+  pc.setNormalUse(Options::NormalUse::Off);
+  pc.reconstruct(mesh);
+  ASSERT_NE(pc.getResult(), nullptr) << pc.getLastError();
+  EXPECT_FALSE(pc.getResult()->normals.used);
+  pcl::PowerCrust<pcl::PointXYZ> plain;
+  plain.setInputCloud(make_cloud_ptr<pcl::PointXYZ>(sphere()));
+  plain.reconstruct(mesh);
+  ASSERT_NE(plain.getResult(), nullptr) << plain.getLastError();
+  EXPECT_EQ(plain.getResult()->normals.samples, 0u);
+}
+
 // A progress callback that throws Cancelled stops the run: nothing comes
 // out, getLastError() says so, and the next run (no callback) works.
 TEST(pcl_power_crust_input, ProgressCallbackCancels) {

@@ -101,3 +101,24 @@ def test_keywords_reach_the_options(torus_points):
     assert plain.stats["noise_measured"] and plain.stats["noise_level"] < 0.1
     assert plain.stats["noise_lambda_used"] == 0 and plain.stats["smoothing_neighbors_used"] == 0
     assert not noisy.stats["noise_measured"]
+
+
+def test_oriented_normals_are_checked_and_used(torus_points):
+    p = torus_points
+    core = np.stack([p[:, 0], p[:, 1], np.zeros(len(p))], axis=1)
+    core /= np.linalg.norm(core, axis=1)[:, None]
+    outward = (p - core) / np.linalg.norm(p - core, axis=1)[:, None]
+    r = powercrust.reconstruct(p, normals=outward)
+    assert r.stats["normals_used"] and not r.stats["normals_flipped"]
+    assert r.stats["normals_agreement"] > 0.95
+    assert (r.genus, r.components) == (1, 1)
+    inward = powercrust.reconstruct(p, normals=-outward)
+    assert inward.stats["normals_used"] and inward.stats["normals_flipped"]
+    assert np.array_equal(inward.vertices, r.vertices)
+    ignored = powercrust.reconstruct(p, normals=outward, normal_use="off")
+    assert not ignored.stats["normals_used"]
+    assert np.array_equal(ignored.vertices, powercrust.reconstruct(p).vertices)
+    with pytest.raises(powercrust.Error):
+        powercrust.reconstruct(p, normals=outward[:-1])
+    with pytest.raises(powercrust.Error):
+        powercrust.reconstruct(p, normals=outward, normal_use="sometimes")

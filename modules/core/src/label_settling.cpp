@@ -8,11 +8,15 @@
 // apart, the folds of a noisy scan) such a pole joins the sheets or opens a
 // tunnel. Settled, every pole sums the weights of §5.2 under the final
 // labels: its deeply intersecting neighbours vote for their label, its
-// samples' opposite poles for the other; the smaller sum loses. The first
+// samples' opposite poles for the other, and, when normals are given, the
+// four samples on its ball for the side their normals put it on; the
+// smaller sum loses. The first
 // sweep visits every pole, later ones the neighbours of flipped poles.
 #include <algorithm>
+#include <cmath>
 
 #include "internal/label_settling.h"
+#include "internal/normal_evidence.h"
 
 namespace powercrust::internal {
 namespace {
@@ -20,8 +24,10 @@ namespace {
 class Settler {
  public:
   Settler(const std::vector<Point>& samples, const PoleSet& poles, const PowerDiagram& pd,
-          const DeepNeighbors& deep, std::vector<PoleLabel>& labels)
-      : samples_(samples), poles_(poles), pd_(pd), deep_(deep), labels_(labels) {}
+          const DeepNeighbors& deep, const std::vector<Point>& normals,
+          std::vector<PoleLabel>& labels)
+      : samples_(samples), poles_(poles), pd_(pd), deep_(deep), normals_(normals),
+        labels_(labels) {}
 
   void run() {
     std::vector<std::int32_t> work(poles_.size());
@@ -55,6 +61,14 @@ class Settler {
       const Evidence q = opposite_pole(samples_, poles_, p, poles_.samples[k]);
       if (q.pole != kNoPole) (inner(q.pole) != inner(p) ? same : other) += q.weight;
     }
+    // A polar ball's four samples are the samples nearest its centre (the
+    // ball is empty): their normals say on which side of the surface it lies.
+    if (!normals_.empty())
+      for (const std::int32_t s : poles_.ball_samples[p]) {
+        if (s == kNoPole) continue;  // a box corner
+        const double c = normal_cosine(normals_[s], samples_[s], poles_.centers[p]);
+        ((c < 0) == inner(p) ? same : other) += std::abs(c);
+      }
     return other > same;
   }
 
@@ -72,6 +86,7 @@ class Settler {
   const PoleSet& poles_;
   const PowerDiagram& pd_;
   const DeepNeighbors& deep_;
+  const std::vector<Point>& normals_;
   std::vector<PoleLabel>& labels_;
 };
 
@@ -79,8 +94,8 @@ class Settler {
 
 void settle_labels(const std::vector<Point>& samples, const PoleSet& poles,
                    const PowerDiagram& diagram, const DeepNeighbors& deep,
-                   std::vector<PoleLabel>& labels) {
-  Settler(samples, poles, diagram, deep, labels).run();
+                   const std::vector<Point>& normals, std::vector<PoleLabel>& labels) {
+  Settler(samples, poles, diagram, deep, normals, labels).run();
 }
 
 }  // namespace powercrust::internal

@@ -31,6 +31,8 @@ void validate(const Options& o) {
     throw Error("simplification delta needs an epsilon > 0");
   if (!(o.pole_thinning >= 0.0 && o.pole_thinning <= 1.0))
     throw Error("pole_thinning must be in [0, 1], got " + std::to_string(o.pole_thinning));
+  if (!(o.normal_agreement > 0.5 && o.normal_agreement <= 1.0))
+    throw Error("normal agreement must be in (0.5, 1], got " + std::to_string(o.normal_agreement));
   if (!(o.handle_factor >= 0.0) || !std::isfinite(o.handle_factor))
     throw Error("handle factor must be a finite number >= 0, got " + std::to_string(o.handle_factor));
   if (!(o.outlier_factor >= 0.0) || !std::isfinite(o.outlier_factor))

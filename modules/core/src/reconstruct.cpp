@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The pipeline of §5, one step per file:
 //   input_preparation (+ noise_estimate, outlier_removal, noise_smoothing) -> delaunay_poles (+ pole_thinning) -> power_diagram
-//   -> labeling (+ label_settling, small_handle_removal, thin_handle_removal, stray_pieces)
+//   -> labeling (+ normal_evidence, label_settling, small_handle_removal, thin_handle_removal, stray_pieces)
 //   -> [sharp_corners, offset_surface, medial_axis_simplification: a new power diagram]
 //   -> crust_extraction (+ intentional_holes, crust_cleanup) -> power_shape
 #include <algorithm>
 #include <chrono>
+#include <string>
 #include <memory>
 
 #include "internal/ball_refinement.h"
@@ -17,6 +18,7 @@
 #include "internal/labeling.h"
 #include "internal/nearest_samples.h"
 #include "internal/noise_estimate.h"
+#include "internal/normal_evidence.h"
 #include "internal/pole_set.h"
 #include "internal/power_diagram.h"
 #include "internal/power_shape.h"
@@ -189,16 +191,20 @@ void record_handle_repairs(const std::vector<PoleLabel>& before,
   }
 }
 
-// Fig. 8, then its labels settled; the poles settling changed, as repairs.
-std::vector<PoleLabel> label(const std::vector<Point>& samples, const internal::PoleSet& poles,
+// Fig. 8, then its labels settled (with the normals, if they pass the
+// check); the poles settling changed, as repairs.
+std::vector<PoleLabel> label(const std::vector<Point>& samples, const std::vector<Point>& normals,
+                             const internal::PoleSet& poles,
                              const internal::PowerDiagram& diagram, const Options& o, Result& r,
                              const ProgressCallback& fig8) {
   const internal::DeepNeighbors deep =
       internal::deep_neighbors(poles, diagram, o.deep_intersection_cos);
   std::vector<PoleLabel> labels = internal::label_poles(samples, poles, diagram, deep, fig8);
+  r.normals = internal::check_normals(samples, normals, poles, labels, o);
   if (!o.settle_labels) return labels;
   const std::vector<PoleLabel> before = labels;
-  internal::settle_labels(samples, poles, diagram, deep, labels);
+  internal::settle_labels(samples, poles, diagram, deep,
+                          internal::normals_to_use(normals, r.normals), labels);
   for (std::size_t p = 0; p < labels.size(); ++p) {
     if (before[p] == labels[p]) continue;
     r.repairs.push_back({Repair::Kind::LabelSettled, static_cast<Index>(p)});
@@ -261,7 +267,16 @@ FinalBalls all_balls(const internal::PoleSet& poles, const std::vector<PoleLabel
 
 Result reconstruct(const std::vector<Point>& points, const Options& options,
                    const ProgressCallback& progress) {
+  return reconstruct_with_normals(points, {}, options, progress);
+}
+
+Result reconstruct_with_normals(const std::vector<Point>& points,
+                                const std::vector<Point>& normals, const Options& options,
+                                const ProgressCallback& progress) {
   validate(options);
+  if (!normals.empty() && normals.size() != points.size())
+    throw Error("got " + std::to_string(normals.size()) + " normals for " +
+                std::to_string(points.size()) + " points");
   // Every parallel step below runs on at most options.threads workers.
   const internal::ThreadLimit threads(options.threads);
   Result r;
@@ -303,7 +318,9 @@ Result reconstruct(const std::vector<Point>& points, const Options& options,
   const ProgressCallback fig8 = [&report](Phase phase, double fraction) {
     report(phase, 0.5 * fraction);
   };
-  auto labels = label(prepared.samples, poles, diagram, used, r, fig8);
+  const std::vector<Point> normal_of =
+      internal::sample_normals(normals, prepared.input_to_sample, prepared.samples.size());
+  auto labels = label(prepared.samples, normal_of, poles, diagram, used, r, fig8);
   remove_first_handles(poles, diagram, used, labels, r, report);
   remove_pieces(poles, diagram, prepared.bounds.center(), used, labels, r, report);
   report(Phase::Labeling, 1.0);

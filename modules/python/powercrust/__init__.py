@@ -90,12 +90,16 @@ def _options(noise, sharp, holes, offset, simplify, handles, threads, fields):
     return o
 
 
-def reconstruct(points, *, noise="auto", sharp=False, holes=None, offset=0.0, simplify=None,
-                handles=_DEFAULT_HANDLE_FACTOR, threads=0, progress=None, **fields):
+def reconstruct(points, *, normals=None, noise="auto", sharp=False, holes=None, offset=0.0,
+                simplify=None, handles=_DEFAULT_HANDLE_FACTOR, threads=0, progress=None,
+                **fields):
     """The power crust of surface samples: a closed solid and its medial axis.
 
     points: any (n, 3) array of numbers; float32 or float64 in C or Fortran
         order is read in place (one copy, into the library's vector).
+    normals: None or an (n, 3) array of oriented normals (pointing out of
+        the solid), evidence for the labeling when they agree with it
+        (normal_use="auto"; "on", "off"); Result.stats["normals_used"] says.
     noise: "auto" (measured from the points: nothing on clean ones, else
         the test, outlier removal and smoothing as the level calls for;
         Result.stats["noise_level"] and the *_used entries say what ran),
@@ -124,7 +128,7 @@ def reconstruct(points, *, noise="auto", sharp=False, holes=None, offset=0.0, si
     and on unknown or out-of-range options.
     """
     options = _options(noise, sharp, holes, offset, simplify, handles, threads, fields)
-    return _reconstruct(points, options, progress)
+    return _reconstruct(points, normals, options, progress)
 
 
 Result.to_open3d = _converters.to_open3d

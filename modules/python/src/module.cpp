@@ -24,15 +24,19 @@ namespace {
 
 // The library runs without the GIL; the input is copied once, into the
 // vector it takes, and freed before the result is handed over.
-ResultObject run(const py::object& points, const Options& options, py::object progress) {
+ResultObject run(const py::object& points, const py::object& normals, const Options& options,
+                 py::object progress) {
   validate(options);
   ProgressBridge bridge(std::move(progress));
   std::vector<Point> samples = points_from_array(points);
+  std::vector<Point> sample_normals;
+  if (!normals.is_none()) sample_normals = points_from_array(normals);
   std::optional<ResultObject> out;
   try {
     py::gil_scoped_release release;
-    Result result = reconstruct(samples, options, bridge.callback());
+    Result result = reconstruct_with_normals(samples, sample_normals, options, bridge.callback());
     std::vector<Point>().swap(samples);
+    std::vector<Point>().swap(sample_normals);
     out.emplace(std::move(result));
   } catch (const Cancelled&) {
     bridge.rethrow_python_error();  // KeyboardInterrupt or the callback's own
@@ -75,8 +79,10 @@ PYBIND11_MODULE(_powercrust, m) {
   pp::bind_phases(m);
   pp::bind_options(m);
   pp::bind_result(m);
-  m.def("_reconstruct", &pp::run, py::arg("points"), py::arg("options"), py::arg("progress"),
-        "powercrust::reconstruct(points, options, progress); see powercrust.reconstruct.");
+  m.def("_reconstruct", &pp::run, py::arg("points"), py::arg("normals"), py::arg("options"),
+        py::arg("progress"),
+        "powercrust::reconstruct_with_normals(points, normals, options, progress); see "
+        "powercrust.reconstruct.");
   m.def("read_points", &pp::read_points, py::arg("path"), py::arg("skip_nonfinite") = false,
         "Reads a point file (.xyz/.txt/.pts text or .ply) into an (n, 3) float64 array, as "
         "the apps do. Raises powercrust.Error naming the file (and line) on bad content.");

@@ -4,6 +4,9 @@
 // options.h; the docstrings only say what each is.
 #include <pybind11/pybind11.h>
 
+#include <string>
+
+#include "powercrust/error.h"
 #include "powercrust/options.h"
 
 namespace py = pybind11;
@@ -48,6 +51,22 @@ void bind_options(py::module_& m) {
       .def_readwrite("weld_tolerance", &Options::weld_tolerance,
                      "Weld crust vertices closer than this x the diagonal, [0, 1e-3].")
       .def_readwrite("threads", &Options::threads, "Noise-handling threads; 0 = all.")
+      .def_property(
+          "normal_use",
+          [](const Options& o) {
+            return std::string(o.normal_use == Options::NormalUse::Auto ? "auto"
+                               : o.normal_use == Options::NormalUse::On ? "on"
+                                                                         : "off");
+          },
+          [](Options& o, const std::string& use) {
+            if (use == "auto") o.normal_use = Options::NormalUse::Auto;
+            else if (use == "on") o.normal_use = Options::NormalUse::On;
+            else if (use == "off") o.normal_use = Options::NormalUse::Off;
+            else throw Error("normal_use must be 'auto', 'on' or 'off', got '" + use + "'");
+          },
+          "Oriented normals given to reconstruct: 'auto' (checked), 'on', 'off'.")
+      .def_readwrite("normal_agreement", &Options::normal_agreement,
+                     "Auto uses normals agreeing this often with Fig. 8, (0.5, 1].")
       .def("validate", [](const Options& o) { validate(o); },
            "Raises powercrust.Error naming the first field out of its range.")
       .def("enable_noise_handling", &enable_noise_handling, py::arg("lam") = 0.2,

@@ -36,6 +36,11 @@ py::dict ResultObject::stats() const {
   d["noise_lambda_used"] = r_->options_used.noise_lambda;
   d["outlier_factor_used"] = r_->options_used.outlier_factor;
   d["smoothing_neighbors_used"] = r_->options_used.smoothing_neighbors;
+  // Options::normal_use: the normals given, as checked.
+  d["normals_given"] = r_->normals.samples;
+  d["normals_agreement"] = r_->normals.agreement;
+  d["normals_used"] = r_->normals.used;
+  d["normals_flipped"] = r_->normals.flipped;
   return d;
 }
 

@@ -3,6 +3,7 @@
 // The one parameter struct of the toolkit. The library, pcl::PowerCrust and
 // both apps read these fields and nothing else; each field is documented here
 // and only here. Names follow the paper (Amenta, Choi, Kolluri 2001, Fig. 17).
+#include <cstdint>
 
 namespace powercrust {
 
@@ -144,6 +145,29 @@ struct Options {
   // vote, come out as two pieces; the Happy Buddha's scans give genus 18
   // instead of 56, Berger dc 16 instead of 43.
   bool settle_labels = true;
+
+  // Oriented normals as labeling evidence (not in the paper; only with
+  // reconstruct's overload that takes normals, e.g. a scan's PLY normals or
+  // pcl::PointNormal). A polar ball is empty, so the four samples on it are
+  // those nearest its centre; seen from each, the ball is outer if it lies
+  // on the side the sample's normal points to, else inner. In the settling
+  // (settle_labels; none without it) each of the four votes for that side
+  // with weight |cos| of the angle between its normal and the direction to
+  // the centre: as much as one opposite pole's vote at most. Auto first
+  // checks the normals against the labeling of Fig. 8 (each sample's two
+  // poles): used when at least normal_agreement of them agree, used
+  // flipped when at most 1 - normal_agreement do (oriented inward),
+  // ignored otherwise (unoriented normals agree about half the time; so do
+  // oriented ones where the labeling is mostly wrong: 0.55-0.8 on the thin
+  // plates). Result::normals says which. Measured on the Berger scans with
+  // their normals (agreement 0.97-0.99): genus dc 16 -> 7, daratech 6 ->
+  // 2, anchor 4, gargoyle 2, lord_quas 0 unchanged; each of the 14 handle
+  // sites dc keeps then has the normals around it on its side, where 7 of
+  // its 32 had not. A ball resting 1.5 spacings above a box, noise 0.26
+  // spacings: apart on 5 of 6 seeds, against 1 of 6 without the normals.
+  enum class NormalUse : std::uint8_t { Off, Auto, On };
+  NormalUse normal_use = NormalUse::Auto;
+  double normal_agreement = 0.9;
 
   // Spurious handles (not in the paper; 0 = off, the paper as written).
   // After labeling, every handle of the solid whose thinnest cut is below

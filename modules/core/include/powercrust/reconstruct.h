@@ -16,4 +16,12 @@ namespace powercrust {
 Result reconstruct(const std::vector<Point>& points, const Options& options = {},
                    const ProgressCallback& progress = {});
 
+// The same with oriented normals (pointing out of the solid), one per point,
+// as evidence for the labeling (Options::normal_use); empty: none. A zero
+// or non-finite normal counts as unknown. Throws powercrust::Error when the
+// counts differ.
+Result reconstruct_with_normals(const std::vector<Point>& points,
+                                const std::vector<Point>& normals, const Options& options = {},
+                                const ProgressCallback& progress = {});
+
 }  // namespace powercrust

@@ -145,6 +145,16 @@ struct NoiseEstimate {
   double outlier_fraction = 0;  // of the probes
 };
 
+// Options::normal_use: the normals given to reconstruct, checked against the
+// labeling of Fig. 8 and used (or not) in the settling.
+struct NormalCheck {
+  std::size_t samples = 0;  // samples with a usable normal
+  std::size_t pairs = 0;    // their (sample, labeled pole) pairs compared
+  double agreement = 0;     // fraction of the pairs whose pole is on the normal's side
+  bool used = false;
+  bool flipped = false;     // used, pointing inward
+};
+
 struct Result {
   // The samples used: the input without exact duplicates (and without
   // outliers, smoothed, when asked), in input order of first appearance;
@@ -168,6 +178,7 @@ struct Result {
   PowerShape power_shape;
   Statistics stats;
   NoiseEstimate noise;
+  NormalCheck normals;
   // The options the reconstruction ran with: those given, with the noise
   // handling that Options::noise_auto chose.
   Options options_used;

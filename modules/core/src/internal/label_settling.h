@@ -10,8 +10,11 @@ namespace powercrust::internal {
 // the final labels, and a pole outvoted takes the other label, until none
 // is (options: Options::settle_labels). Balls touching the box and cells on
 // the hull stay outer.
+// `normals`: empty, or per sample an outward unit normal (zero: unknown);
+// each of the four samples on a pole's ball then also votes for the side
+// its normal puts the pole on, with weight |normal_cosine| (Options::normal_use).
 void settle_labels(const std::vector<Point>& samples, const PoleSet& poles,
                    const PowerDiagram& diagram, const DeepNeighbors& deep,
-                   std::vector<PoleLabel>& labels);
+                   const std::vector<Point>& normals, std::vector<PoleLabel>& labels);
 
 }  // namespace powercrust::internal

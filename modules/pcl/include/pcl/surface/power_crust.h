@@ -96,6 +96,13 @@ class PowerCrust : public pcl::SurfaceReconstruction<PointInT> {
   double getSimplificationDelta() const { return options_.simplify_delta; }
   void setLabelSettling(bool settle) { options_.settle_labels = settle; }
   bool getLabelSettling() const { return options_.settle_labels; }
+  // Options::normal_use: for point types with normal_x/y/z (pcl::PointNormal,
+  // ...), the cloud's normals are evidence for the labeling when they are
+  // oriented (auto checks: getResult()->normals). Normals from
+  // pcl::NormalEstimation face its view point: oriented for one scan,
+  // often not for a merged cloud (auto then ignores them).
+  void setNormalUse(Options::NormalUse use) { options_.normal_use = use; }
+  Options::NormalUse getNormalUse() const { return options_.normal_use; }
   void setHandleFactor(double factor) { options_.handle_factor = factor; }
   double getHandleFactor() const { return options_.handle_factor; }
   void setMinComponentVolume(double fraction_of_largest) {
@@ -145,7 +152,9 @@ class PowerCrust : public pcl::SurfaceReconstruction<PointInT> {
 
  private:
   bool run();
-  std::vector<Point> samples() const;
+  // The finite points among the indexed ones, and their normals when the
+  // point type has them.
+  void samples(std::vector<Point>& points, std::vector<Point>& normals) const;
   void fail(const std::string& message);
 
   Options options_;

@@ -7,6 +7,7 @@
 #include <pcl/common/io.h>
 #include <pcl/conversions.h>
 #include <pcl/console/print.h>
+#include <pcl/point_types.h>
 
 #include "pcl/surface/power_crust.h"
 #include "powercrust/error.h"
@@ -37,8 +38,7 @@ void PowerCrust<PointInT>::fail(const std::string& message) {
 // not dense carry NaN placeholders). An index past the cloud is an error,
 // not undefined behaviour: PCL's initCompute does not check them.
 template <typename PointInT>
-std::vector<Point> PowerCrust<PointInT>::samples() const {
-  std::vector<Point> out;
+void PowerCrust<PointInT>::samples(std::vector<Point>& out, std::vector<Point>& normals) const {
   out.reserve(this->indices_->size());
   for (const auto i : *this->indices_) {
     // Through long long: pcl::index_t is signed or not depending on PCL's build.
@@ -47,10 +47,12 @@ std::vector<Point> PowerCrust<PointInT>::samples() const {
       throw Error("point index " + std::to_string(index) + " is outside the cloud of " +
                   std::to_string(this->input_->size()) + " points");
     const PointInT& p = (*this->input_)[i];
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
-      out.emplace_back(p.x, p.y, p.z);
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    out.emplace_back(p.x, p.y, p.z);
+    // A NaN normal (PCL's mark for "could not estimate") counts as unknown.
+    if constexpr (pcl::traits::has_normal_v<PointInT>)
+      normals.emplace_back(p.normal_x, p.normal_y, p.normal_z);
   }
-  return out;
 }
 
 // Errors go to PCL_ERROR and getLastError(), never out as exceptions: PCL
@@ -60,8 +62,10 @@ bool PowerCrust<PointInT>::run() {
   result_.reset();
   last_error_.clear();
   try {
-    result_ =
-        std::make_shared<const Result>(powercrust::reconstruct(samples(), options_, progress_));
+    std::vector<Point> points, normals;
+    samples(points, normals);
+    result_ = std::make_shared<const Result>(
+        powercrust::reconstruct_with_normals(points, normals, options_, progress_));
     return true;
   } catch (const std::exception& e) {
     fail(e.what());
