@@ -17,9 +17,12 @@ struct CrustOutput {
   powercrust::mesh::PolyMesh solid;  // the crust, with its medial-axis properties
 };
 
+// `normals`: empty, or one per merged point (zero = unknown), given to the
+// class as pcl::PointNormal (Options::normal_use decides on them).
 // Throws powercrust::Error with the class's last error, or
 // powercrust::Cancelled when the progress callback cancelled the run.
 CrustOutput crust_of_merged_scans(const std::vector<powercrust::Point>& merged,
+                                  const std::vector<powercrust::Point>& normals,
                                   const powercrust::Options& options,
                                   const powercrust::ProgressCallback& progress);
 

@@ -96,6 +96,7 @@ scan2solid::CrustSummary crust_summary(const powercrust::Result& result,
   c.topology = powercrust::check_surface(result.crust.faces, result.crust.vertices.size());
   c.phase_seconds = result.stats.phase_seconds;
   c.noise = result.noise;
+  c.normals = result.normals;
   c.noise_lambda = result.options_used.noise_lambda;
   c.outlier_factor = result.options_used.outlier_factor;
   c.smoothing_neighbors = result.options_used.smoothing_neighbors;
@@ -118,7 +119,7 @@ int run(Arguments& a) {
   powercrust::app::TerminalProgress crust_progress(a.quiet);
   const scan2solid::app::CrustOutput crust = powercrust::app::interruptible(  // Ctrl-C cancels it
       [&] {
-        return scan2solid::app::crust_of_merged_scans(scans.points, a.crust,
+        return scan2solid::app::crust_of_merged_scans(scans.points, scans.normals, a.crust,
                                                       crust_progress.callback());
       });
   const powercrust::Result& result = *crust.result;

@@ -35,6 +35,8 @@ struct CrustSummary {
   powercrust::NoiseEstimate noise;
   double noise_lambda = 0, outlier_factor = 0;
   unsigned smoothing_neighbors = 0;
+  // Options::normal_use: the merged scans' normals, as checked.
+  powercrust::NormalCheck normals;
 };
 
 struct RunSummary {

@@ -96,6 +96,10 @@ void write_crust(std::ostream& out, const CrustSummary& c) {
       << ", \"lambda\": " << json_number(c.noise_lambda)
       << ", \"outlier_factor\": " << json_number(c.outlier_factor)
       << ", \"smoothing_neighbors\": " << c.smoothing_neighbors << "},\n";
+  out << "  \"normals\": {\"samples\": " << c.normals.samples << ", \"pairs\": " << c.normals.pairs
+      << ", \"agreement\": " << json_number(c.normals.agreement)
+      << ", \"used\": " << (c.normals.used ? "true" : "false")
+      << ", \"flipped\": " << (c.normals.flipped ? "true" : "false") << "},\n";
 }
 
 std::string point(const powercrust::Point& p) {

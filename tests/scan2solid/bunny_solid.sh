@@ -19,11 +19,16 @@ for f in out/bunny_solid.ply out/bunny_solid.om out/bunny_mat.ply out/bunny_repo
   [ -s "$f" ] || fail "missing $f"
 done
 expect_solid bunny.json 0
+# The range grids' normals face the scanner: they agree with the labeling
+# and are used.
+grep -q '"normals": {"samples": [1-9][0-9]*, .*"used": true, "flipped": false}' bunny.json ||
+  fail "the scans' normals were not used: $(grep '"normals"' bunny.json)"
 # The report's summary row (tests/report opens such pages in a browser).
 grep -q '\["genus","0","genus"\]' out/bunny_report.html || fail "the report does not show genus 0"
 # The 8 handles that single balls make where the scans disagree are what
 # label settling and --handles remove (either alone does, measured): with
-# neither, the same run must have them.
+# neither, the same run must have them (without settling, the normals have
+# no say either).
 "$bin" --quiet --handles=0 --no-settle-labels -o plain.ply --json plain.json || true
 grep -q '"genus": 0,' plain.json && fail "genus 0 even without --handles and settling: the test above proves nothing"
 grep -o '"genus": [0-9]*' plain.json

@@ -52,6 +52,20 @@ TEST(RangeGridNormals, TiltedPlaneWithHolesIsExact) {
   }
 }
 
+// The normals face the scanner: up the +z axis for a Stanford range image,
+// towards the origin for a camera frame (the plane lifted to z = 1..1.04
+// in front of the camera, whose normals then point down towards it).
+TEST(RangeGridNormals, NormalsFaceTheScanner) {
+  std::vector<Point> points;
+  const RangeGrid grid = scan_of(
+      40, 30, [](double x, double y, int) { return 0.3 * x + 0.2 * y; },
+      [](int, int) { return false; }, points);
+  for (const Eigen::Vector3d& n : range_grid_normals(points, grid)) EXPECT_GT(n.z(), 0);
+  for (Point& p : points) p.z() += 1;
+  for (const Eigen::Vector3d& n : range_grid_normals(points, grid, 2, ScannerAt::Origin))
+    EXPECT_LT(n.z(), 0);
+}
+
 TEST(RangeGridNormals, DepthJumpKeepsEachSideToItself) {
   // Columns 0-19 on the plane z = 0, columns 20-39 on z = 0.05 + x (50
   // pixels nearer the scanner, tilted 45 degrees): neighbours in the grid,

@@ -35,17 +35,33 @@ void filter_scans(std::vector<Scan>& scans, const PipelineOptions& o,
   }
 }
 
-std::vector<Point> merge_scans(const std::vector<Scan>& scans, const PipelineReport& r,
-                               double leaf, const StageProgress& progress) {
+// A scan's normals as read (a file's own, or its range grid's, which face
+// the scanner) in the world frame; zero where it has none.
+std::vector<Point> world_normals(const Scan& scan) {
+  std::vector<Eigen::Vector3d> normals = scan.normals;
+  normals.resize(scan.points.size(), Eigen::Vector3d::Zero());
+  std::vector<Point> out;
+  out.reserve(normals.size());
+  for (const Eigen::Vector3d& n : normals) out.push_back(scan.pose.linear() * n);
+  return out;
+}
+
+OrientedPoints merge_scans(const std::vector<Scan>& scans, const PipelineReport& r, double leaf,
+                           const StageProgress& progress) {
   report(progress, Stage::Merging, 0, 2);
-  std::vector<Point> all;
+  std::vector<Point> all, normals;
+  bool any_normals = false;
   for (std::size_t s = 0; s < scans.size(); ++s) {
     if (r.scans[s].left_out) continue;
     const auto world = scans[s].world_points();
     all.insert(all.end(), world.begin(), world.end());
+    const auto world_n = world_normals(scans[s]);
+    normals.insert(normals.end(), world_n.begin(), world_n.end());
+    any_normals = any_normals || !scans[s].normals.empty();
   }
+  if (!any_normals) normals.clear();
   report(progress, Stage::Merging, 1, 2);
-  std::vector<Point> merged = voxel_merge(all, leaf);
+  OrientedPoints merged = voxel_merge(all, normals, leaf);
   report(progress, Stage::Merging, 2, 2);
   return merged;
 }
@@ -149,7 +165,9 @@ PipelineResult process_scans(std::vector<Scan> scans, const PipelineOptions& o,
   }
   start = std::chrono::steady_clock::now();
   r.leaf = o.voxel_leaf > 0 ? o.voxel_leaf : o.leaf_factor * r.spacing;
-  result.points = merge_scans(scans, r, r.leaf, progress);
+  OrientedPoints merged = merge_scans(scans, r, r.leaf, progress);
+  result.points = std::move(merged.points);
+  result.normals = std::move(merged.normals);
   r.points_merged = result.points.size();
   r.merged_spacing = median_spacing(result.points);
   r.stage_seconds[int(Stage::Merging)] = seconds_since(start);

@@ -71,10 +71,20 @@ Eigen::Vector3d fit_at(const std::vector<Point>& points, const RangeGrid& g, int
   return eigen.eigenvectors().col(0);  // smallest eigenvalue first
 }
 
+void face_the_scanner(const std::vector<Point>& points, ScannerAt scanner,
+                      std::vector<Eigen::Vector3d>& normals) {
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3d towards =
+        scanner == ScannerAt::FarAlongPlusZ ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d(-points[i]);
+    if (normals[i].dot(towards) < 0) normals[i] = -normals[i];
+  }
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector3d> range_grid_normals(const std::vector<Point>& points,
-                                                const RangeGrid& grid, int radius) {
+                                                const RangeGrid& grid, int radius,
+                                                ScannerAt scanner) {
   check_grid(points, grid);
   std::vector<Eigen::Vector3d> normals(points.size(), Eigen::Vector3d::Zero());
   const double reach = 4 * pixel_spacing(points, grid);
@@ -85,6 +95,7 @@ std::vector<Eigen::Vector3d> range_grid_normals(const std::vector<Point>& points
       if (i >= 0)
         normals[std::size_t(i)] = fit_at(points, grid, r, c, radius, points[std::size_t(i)], reach);
     }
+  face_the_scanner(points, scanner, normals);
   return normals;
 }
 

@@ -12,7 +12,8 @@
 
 namespace powercrust::scan {
 
-pcl::PointCloud<pcl::PointNormal>::Ptr point_normal_cloud(const std::vector<Point>& points) {
+pcl::PointCloud<pcl::PointNormal>::Ptr point_normal_cloud(const std::vector<Point>& points,
+                                                          const std::vector<Point>& known) {
   pcl::PointCloud<pcl::PointXYZ>::Ptr xyz(new pcl::PointCloud<pcl::PointXYZ>);
   Point centroid = Point::Zero();
   for (const Point& p : points)
@@ -36,6 +37,7 @@ pcl::PointCloud<pcl::PointNormal>::Ptr point_normal_cloud(const std::vector<Poin
     if (i < normals.size()) n = normals[i].getNormalVector3fMap();
     if (!n.allFinite()) n.setZero();
     if (n.dot((points[i] - centroid).cast<float>()) < 0) n = -n;
+    if (i < known.size() && !known[i].isZero()) n = known[i].cast<float>();
     p.getNormalVector3fMap() = n;
     p.curvature = 0;
     out->push_back(p);
@@ -52,7 +54,7 @@ ScanPoints scan_points_of(const pcl::PointCloud<pcl::PointXYZ>& cloud) {
     if (seen) out.points.emplace_back(p.x, p.y, p.z);
   }
   if (cloud.isOrganized() && grid.cells.size() == std::size_t(grid.width) * std::size_t(grid.height))
-    out.normals = range_grid_normals(out.points, grid);
+    out.normals = range_grid_normals(out.points, grid, 2, ScannerAt::Origin);
   return out;
 }
 
@@ -73,7 +75,7 @@ ChainResult align_and_merge(const std::vector<CloudScan>& clouds, const Pipeline
   }
   PipelineResult result = process_scans(std::move(scans), options, progress);
   ChainResult out;
-  out.merged = point_normal_cloud(result.points);
+  out.merged = point_normal_cloud(result.points, result.normals);
   for (const Scan& s : result.scans) out.poses.push_back(s.pose);
   out.report = std::move(result.report);
   return out;

@@ -14,7 +14,8 @@ namespace {
 
 struct Cell {
   Point sum = Point::Zero();
-  std::size_t count = 0;
+  Point normal_sum = Point::Zero();
+  std::size_t count = 0, normals = 0;
   std::size_t first = 0;  // input order of the cell's first point
 };
 
@@ -27,7 +28,8 @@ std::uint64_t cell_key(const Point& p, const Point& origin, double leaf) {
 
 }  // namespace
 
-std::vector<Point> voxel_merge(const std::vector<Point>& points, double leaf) {
+OrientedPoints voxel_merge(const std::vector<Point>& points, const std::vector<Point>& normals,
+                           double leaf) {
   if (!(leaf > 0) || !std::isfinite(leaf)) throw powercrust::Error("voxel leaf must be positive");
   if (points.empty()) return {};
   Point origin = points.front(), top = points.front();
@@ -40,6 +42,7 @@ std::vector<Point> voxel_merge(const std::vector<Point>& points, double leaf) {
     Cell& cell = cells[cell_key(points[i], origin, leaf)];
     if (cell.count++ == 0) cell.first = i;
     cell.sum += points[i];
+    if (i < normals.size() && !normals[i].isZero()) cell.normal_sum += normals[i], ++cell.normals;
   }
   // Output in input order of the cells' first points: deterministic, and
   // neighbouring cells stay close in memory for the crust's spatial sort.
@@ -48,10 +51,21 @@ std::vector<Point> voxel_merge(const std::vector<Point>& points, double leaf) {
   for (const auto& entry : cells) order.push_back(&entry.second);
   std::sort(order.begin(), order.end(),
             [](const Cell* a, const Cell* b) { return a->first < b->first; });
-  std::vector<Point> out;
-  out.reserve(order.size());
-  for (const Cell* cell : order) out.push_back(cell->sum / double(cell->count));
+  OrientedPoints out;
+  out.points.reserve(order.size());
+  for (const Cell* cell : order) out.points.push_back(cell->sum / double(cell->count));
+  if (normals.empty()) return out;
+  out.normals.reserve(order.size());
+  for (const Cell* cell : order) {
+    const double length = cell->normal_sum.norm();
+    const bool agree = cell->normals > 0 && length >= 0.5 * double(cell->normals);
+    out.normals.push_back(agree ? Point(cell->normal_sum / length) : Point::Zero());
+  }
   return out;
+}
+
+std::vector<Point> voxel_merge(const std::vector<Point>& points, double leaf) {
+  return voxel_merge(points, {}, leaf).points;
 }
 
 double median_spacing(const std::vector<Point>& points, std::size_t samples) {

@@ -64,6 +64,10 @@ struct PipelineReport {
 
 struct PipelineResult {
   std::vector<Point> points;  // merged, world frame (left-out scans not included)
+  // Per merged point, the mean of its scans' normals (a file's own, or the
+  // range grid's, which face the scanner: range_grid_normals.h), zero where
+  // unknown or where they disagree; empty when no scan has normals.
+  std::vector<Point> normals;
   std::vector<Scan> scans;    // filtered, with refined poses
   PipelineReport report;
 };

@@ -33,9 +33,10 @@ struct CloudScan {
 };
 
 struct ChainResult {
-  // The merged samples (world frame) with unit normals: PCA over 16
-  // neighbours, turned away from the cloud's centroid (right for bodies
-  // that are star-shaped about it; the power crust does not need them).
+  // The merged samples (world frame) with unit normals: the scans' own,
+  // facing their scanners (PipelineResult::normals), where known; else PCA
+  // over 16 neighbours, turned away from the cloud's centroid (right for
+  // bodies that are star-shaped about it).
   pcl::PointCloud<pcl::PointNormal>::Ptr merged;
   std::vector<Pose> poses;  // final, per scan (left-out scans: see report)
   PipelineReport report;
@@ -50,7 +51,9 @@ ChainResult align_and_merge(const std::vector<CloudScan>& scans,
 // its pixel grid (range_grid_normals.h; none for an unorganised one).
 ScanPoints scan_points_of(const pcl::PointCloud<pcl::PointXYZ>& cloud);
 
-// Points to a PointNormal cloud with normals as in ChainResult::merged.
-pcl::PointCloud<pcl::PointNormal>::Ptr point_normal_cloud(const std::vector<Point>& points);
+// Points to a PointNormal cloud with normals as in ChainResult::merged
+// (`known`: empty, or one per point, zero where unknown).
+pcl::PointCloud<pcl::PointNormal>::Ptr point_normal_cloud(const std::vector<Point>& points,
+                                                          const std::vector<Point>& known = {});
 
 }  // namespace powercrust::scan

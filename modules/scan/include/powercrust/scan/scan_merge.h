@@ -17,6 +17,16 @@ namespace powercrust::scan {
 // Cells are hashed, not allocated: any extent and leaf works.
 std::vector<Point> voxel_merge(const std::vector<Point>& points, double leaf);
 
+// The same cells, with each cell's normal: the mean of its points' unit
+// normals (one per point; zero = unknown), zero where they are unknown or
+// disagree (the mean shorter than 1/2: a thin part seen from both sides).
+struct OrientedPoints {
+  std::vector<Point> points;
+  std::vector<Point> normals;
+};
+OrientedPoints voxel_merge(const std::vector<Point>& points, const std::vector<Point>& normals,
+                           double leaf);
+
 // The median distance from a point to its nearest other point, over an even
 // subset of `samples` points: how densely `points` sample the surface.
 double median_spacing(const std::vector<Point>& points, std::size_t samples = 5000);
