@@ -8,6 +8,8 @@
 // a consistent orientation (estimated from neighbours only) says nothing.
 #include "internal/normal_evidence.h"
 
+#include <cstdint>
+
 namespace powercrust::internal {
 
 std::vector<Point> sample_normals(const std::vector<Point>& normals,

@@ -6,8 +6,8 @@
 //   -> crust_extraction (+ intentional_holes, crust_cleanup) -> power_shape
 #include <algorithm>
 #include <chrono>
-#include <string>
 #include <memory>
+#include <string>
 
 #include "internal/ball_refinement.h"
 #include "internal/crust_cleanup.h"
