@@ -120,5 +120,7 @@ def test_oriented_normals_are_checked_and_used(torus_points):
     assert np.array_equal(ignored.vertices, powercrust.reconstruct(p).vertices)
     with pytest.raises(powercrust.Error):
         powercrust.reconstruct(p, normals=outward[:-1])
+    with pytest.raises(powercrust.Error, match="normals must be an"):
+        powercrust.reconstruct(p, normals=outward[:, :2])
     with pytest.raises(powercrust.Error):
         powercrust.reconstruct(p, normals=outward, normal_use="sometimes")

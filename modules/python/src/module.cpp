@@ -30,7 +30,7 @@ ResultObject run(const py::object& points, const py::object& normals, const Opti
   ProgressBridge bridge(std::move(progress));
   std::vector<Point> samples = points_from_array(points);
   std::vector<Point> sample_normals;
-  if (!normals.is_none()) sample_normals = points_from_array(normals);
+  if (!normals.is_none()) sample_normals = points_from_array(normals, "normals");
   std::optional<ResultObject> out;
   try {
     py::gil_scoped_release release;

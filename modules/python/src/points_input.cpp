@@ -39,18 +39,18 @@ bool is_float(const py::array& a, char size) {
 
 }  // namespace
 
-std::vector<Point> points_from_array(const py::object& points) {
+std::vector<Point> points_from_array(const py::object& points, const char* name) {
   const bool is_array = py::isinstance<py::array>(points);
   py::array a = is_array ? points.cast<py::array>() : py::array();
   if (!is_array || !(is_float(a, 4) || is_float(a, 8))) {
     try {
       a = py::module_::import("numpy").attr("asarray")(points, "float64");
     } catch (const py::error_already_set&) {
-      throw Error("points must be an (n, 3) array of numbers");
+      throw Error(std::string(name) + " must be an (n, 3) array of numbers");
     }
   }
   if (a.ndim() != 2 || a.shape(1) != 3)
-    throw Error("points must be an (n, 3) array, got shape " + shape_text(a));
+    throw Error(std::string(name) + " must be an (n, 3) array, got shape " + shape_text(a));
   std::vector<Point> out;
   if (is_float(a, 8))
     copy_rows<double>(a, out);

@@ -15,6 +15,7 @@ namespace powercrust::python {
 // numpy.asarray(float64) first. Throws powercrust::Error on a wrong shape or
 // type; NaN and too few points are the library's to report. Call with the
 // GIL held; the copy itself runs without it.
-std::vector<Point> points_from_array(const pybind11::object& points);
+// `name` is the argument's, for the message.
+std::vector<Point> points_from_array(const pybind11::object& points, const char* name = "points");
 
 }  // namespace powercrust::python
