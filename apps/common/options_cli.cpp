@@ -2,8 +2,9 @@
 #include "options_cli.h"
 
 #include <exception>
-#include <map>
 #include <string>
+
+#include "powercrust/error.h"
 
 namespace powercrust::app {
 namespace {
@@ -59,12 +60,11 @@ void parse_noise(const std::string& value, Options& o) {
 }
 
 void parse_normals(const std::string& value, Options& o) {
-  const std::map<std::string, Options::NormalUse> names{
-      {"auto", Options::NormalUse::Auto}, {"on", Options::NormalUse::On}, {"off", Options::NormalUse::Off}};
-  const auto found = names.find(value);
-  if (found == names.end())
-    throw CLI::ValidationError("--normals", "'" + value + "' is not auto, on or off");
-  o.normal_use = found->second;
+  try {
+    o.normal_use = normal_use_from_name(value);
+  } catch (const Error& e) {
+    throw CLI::ValidationError("--normals", e.what());
+  }
 }
 
 // An option whose value may be left out: alone it means `alone`.

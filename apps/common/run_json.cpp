@@ -74,9 +74,7 @@ std::string options(const Options& o) {
       .real("simplify_epsilon", o.simplify_epsilon)
       .real("simplify_delta", o.simplify_delta)
       .flag("settle_labels", o.settle_labels)
-      .text("normal_use", o.normal_use == Options::NormalUse::Auto ? "auto"
-                       : o.normal_use == Options::NormalUse::On ? "on"
-                                                              : "off")
+      .text("normal_use", normal_use_name(o.normal_use))
       .real("handle_factor", o.handle_factor)
       .real("min_component_volume", o.min_component_volume)
       .flag("keep_voids", o.keep_voids)

@@ -13,10 +13,8 @@
 // smaller sum loses. The first
 // sweep visits every pole, later ones the neighbours of flipped poles.
 #include <algorithm>
-#include <cmath>
 
 #include "internal/label_settling.h"
-#include "internal/normal_evidence.h"
 
 namespace powercrust::internal {
 namespace {
@@ -24,9 +22,9 @@ namespace {
 class Settler {
  public:
   Settler(const std::vector<Point>& samples, const PoleSet& poles, const PowerDiagram& pd,
-          const DeepNeighbors& deep, const std::vector<Point>& normals,
+          const DeepNeighbors& deep, const NormalVotes& normal_votes,
           std::vector<PoleLabel>& labels)
-      : samples_(samples), poles_(poles), pd_(pd), deep_(deep), normals_(normals),
+      : samples_(samples), poles_(poles), pd_(pd), deep_(deep), normal_votes_(normal_votes),
         labels_(labels) {}
 
   void run() {
@@ -61,14 +59,10 @@ class Settler {
       const Evidence q = opposite_pole(samples_, poles_, p, poles_.samples[k]);
       if (q.pole != kNoPole) (inner(q.pole) != inner(p) ? same : other) += q.weight;
     }
-    // A polar ball's four samples are the samples nearest its centre (the
-    // ball is empty): their normals say on which side of the surface it lies.
-    if (!normals_.empty())
-      for (const std::int32_t s : poles_.ball_samples[p]) {
-        if (s == kNoPole) continue;  // a box corner
-        const double c = normal_cosine(normals_[s], samples_[s], poles_.centers[p]);
-        ((c < 0) == inner(p) ? same : other) += std::abs(c);
-      }
+    if (!normal_votes_.empty()) {
+      same += (inner(p) ? normal_votes_.inner : normal_votes_.outer)[p];
+      other += (inner(p) ? normal_votes_.outer : normal_votes_.inner)[p];
+    }
     return other > same;
   }
 
@@ -86,7 +80,7 @@ class Settler {
   const PoleSet& poles_;
   const PowerDiagram& pd_;
   const DeepNeighbors& deep_;
-  const std::vector<Point>& normals_;
+  const NormalVotes& normal_votes_;
   std::vector<PoleLabel>& labels_;
 };
 
@@ -94,8 +88,8 @@ class Settler {
 
 void settle_labels(const std::vector<Point>& samples, const PoleSet& poles,
                    const PowerDiagram& diagram, const DeepNeighbors& deep,
-                   const std::vector<Point>& normals, std::vector<PoleLabel>& labels) {
-  Settler(samples, poles, diagram, deep, normals, labels).run();
+                   const NormalVotes& normal_votes, std::vector<PoleLabel>& labels) {
+  Settler(samples, poles, diagram, deep, normal_votes, labels).run();
 }
 
 }  // namespace powercrust::internal

@@ -53,11 +53,22 @@ NormalCheck check_normals(const std::vector<Point>& samples, const std::vector<P
   return check;
 }
 
-std::vector<Point> normals_to_use(std::vector<Point> normals, const NormalCheck& check) {
-  if (!check.used) return {};
-  if (check.flipped)
-    for (Point& n : normals) n = -n;
-  return normals;
+// A polar ball's four samples are the samples nearest its centre (the ball
+// is empty): their normals say on which side of the surface it lies.
+NormalVotes pole_normal_votes(const std::vector<Point>& samples, const std::vector<Point>& normals,
+                              const PoleSet& poles, const NormalCheck& check) {
+  NormalVotes votes;
+  if (!check.used) return votes;
+  votes.inner.assign(poles.size(), 0.0);
+  votes.outer.assign(poles.size(), 0.0);
+  for (std::size_t p = 0; p < poles.size(); ++p)
+    for (const std::int32_t s : poles.ball_samples[p]) {
+      if (s == kNoPole) continue;  // a box corner
+      double c = normal_cosine(normals[s], samples[s], poles.centers[p]);
+      if (check.flipped) c = -c;
+      (c < 0 ? votes.inner : votes.outer)[p] += std::abs(c);
+    }
+  return votes;
 }
 
 }  // namespace powercrust::internal

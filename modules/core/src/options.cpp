@@ -57,6 +57,21 @@ void enable_noise_handling(Options& o, double lambda) {
   o.smoothing_rounds = 2;
 }
 
+const char* normal_use_name(Options::NormalUse use) {
+  switch (use) {
+    case Options::NormalUse::Off: return "off";
+    case Options::NormalUse::Auto: return "auto";
+    case Options::NormalUse::On: return "on";
+  }
+  return "?";
+}
+
+Options::NormalUse normal_use_from_name(const std::string& name) {
+  for (const auto use : {Options::NormalUse::Auto, Options::NormalUse::On, Options::NormalUse::Off})
+    if (name == normal_use_name(use)) return use;
+  throw Error("'" + name + "' is not auto, on or off");
+}
+
 const char* phase_name(Phase phase) {
   switch (phase) {
     case Phase::Preparing: return "preparing samples";

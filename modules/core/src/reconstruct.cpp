@@ -204,7 +204,7 @@ std::vector<PoleLabel> label(const std::vector<Point>& samples, const std::vecto
   if (!o.settle_labels) return labels;
   const std::vector<PoleLabel> before = labels;
   internal::settle_labels(samples, poles, diagram, deep,
-                          internal::normals_to_use(normals, r.normals), labels);
+                          internal::pole_normal_votes(samples, normals, poles, r.normals), labels);
   for (std::size_t p = 0; p < labels.size(); ++p) {
     if (before[p] == labels[p]) continue;
     r.repairs.push_back({Repair::Kind::LabelSettled, static_cast<Index>(p)});

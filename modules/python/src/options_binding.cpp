@@ -52,18 +52,8 @@ void bind_options(py::module_& m) {
                      "Weld crust vertices closer than this x the diagonal, [0, 1e-3].")
       .def_readwrite("threads", &Options::threads, "Noise-handling threads; 0 = all.")
       .def_property(
-          "normal_use",
-          [](const Options& o) {
-            return std::string(o.normal_use == Options::NormalUse::Auto ? "auto"
-                               : o.normal_use == Options::NormalUse::On ? "on"
-                                                                         : "off");
-          },
-          [](Options& o, const std::string& use) {
-            if (use == "auto") o.normal_use = Options::NormalUse::Auto;
-            else if (use == "on") o.normal_use = Options::NormalUse::On;
-            else if (use == "off") o.normal_use = Options::NormalUse::Off;
-            else throw Error("normal_use must be 'auto', 'on' or 'off', got '" + use + "'");
-          },
+          "normal_use", [](const Options& o) { return std::string(normal_use_name(o.normal_use)); },
+          [](Options& o, const std::string& use) { o.normal_use = normal_use_from_name(use); },
           "Oriented normals given to reconstruct: 'auto' (checked), 'on', 'off'.")
       .def_readwrite("normal_agreement", &Options::normal_agreement,
                      "Auto uses normals agreeing this often with Fig. 8, (0.5, 1].")

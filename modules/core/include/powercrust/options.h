@@ -4,6 +4,7 @@
 // both apps read these fields and nothing else; each field is documented here
 // and only here. Names follow the paper (Amenta, Choi, Kolluri 2001, Fig. 17).
 #include <cstdint>
+#include <string>
 
 namespace powercrust {
 
@@ -256,5 +257,10 @@ void enable_noise_handling(Options& options, double lambda = 0.2);
 
 // Throws powercrust::Error naming the first field out of its range.
 void validate(const Options& options);
+
+// Options::NormalUse by name, as the apps and Python spell it: "auto", "on",
+// "off". normal_use_from_name throws powercrust::Error on any other name.
+const char* normal_use_name(Options::NormalUse use);
+Options::NormalUse normal_use_from_name(const std::string& name);
 
 }  // namespace powercrust

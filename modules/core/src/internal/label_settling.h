@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "internal/label_evidence.h"
+#include "internal/normal_evidence.h"
 
 namespace powercrust::internal {
 
@@ -10,11 +11,10 @@ namespace powercrust::internal {
 // the final labels, and a pole outvoted takes the other label, until none
 // is (options: Options::settle_labels). Balls touching the box and cells on
 // the hull stay outer.
-// `normals`: empty, or per sample an outward unit normal (zero: unknown);
-// each of the four samples on a pole's ball then also votes for the side
-// its normal puts the pole on, with weight |normal_cosine| (Options::normal_use).
+// `normal_votes`: empty, or what the normals say of each pole
+// (normal_evidence.h, Options::normal_use), added to its evidence.
 void settle_labels(const std::vector<Point>& samples, const PoleSet& poles,
                    const PowerDiagram& diagram, const DeepNeighbors& deep,
-                   const std::vector<Point>& normals, std::vector<PoleLabel>& labels);
+                   const NormalVotes& normal_votes, std::vector<PoleLabel>& labels);
 
 }  // namespace powercrust::internal

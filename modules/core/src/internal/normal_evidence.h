@@ -31,8 +31,15 @@ NormalCheck check_normals(const std::vector<Point>& samples, const std::vector<P
                           const PoleSet& poles, const std::vector<PoleLabel>& labels,
                           const Options& options);
 
-// The normals the settling is to use: `normals`, negated if flipped, or
-// none.
-std::vector<Point> normals_to_use(std::vector<Point> normals, const NormalCheck& check);
+// What the normals say of each pole, for the settling: the sums of
+// |normal_cosine| over the four samples on its ball that put it inside and
+// that put it outside (negated normals when the check flipped them). Empty
+// when the check did not pass them.
+struct NormalVotes {
+  std::vector<double> inner, outer;
+  bool empty() const { return inner.empty(); }
+};
+NormalVotes pole_normal_votes(const std::vector<Point>& samples, const std::vector<Point>& normals,
+                              const PoleSet& poles, const NormalCheck& check);
 
 }  // namespace powercrust::internal
