@@ -25,6 +25,7 @@ powercrust_module_library(core
   src/crust_extraction.cpp
   src/crust_cleanup.cpp
   src/triangle_intersections.cpp
+  src/triangle_intersections_update.cpp
   src/crust_region.cpp
   src/self_intersection_repair.cpp
   src/intentional_holes.cpp

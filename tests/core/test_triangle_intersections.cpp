@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The crust's own exact crossing check (a grid broad phase, exact
 // predicates) against CGAL Polygon Mesh Processing, the tests' reference.
+#include <numeric>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -139,9 +140,11 @@ TEST(TriangleIntersections, FlatTriangleIsItsOwnPair) {
   EXPECT_EQ(pairs[0], internal::TriangleIndexPair(0, 0));
 }
 
-TEST(TriangleIntersections, NoisyCrustAsWrittenMatchesCgalAndTheFocusIsASubset) {
-  std::vector<Point> pts = sphere().sample(8000, Density::Uniform, 99);
-  std::mt19937 rng(99);
+// The unrepaired crust of a noisy sphere, fanned and rounded to float as
+// written: it crosses itself.
+TriangleMesh noisy_crust_as_written(std::size_t samples, unsigned seed) {
+  std::vector<Point> pts = sphere().sample(samples, Density::Uniform, seed);
+  std::mt19937 rng(seed);
   std::normal_distribution<double> g(0, 0.01 * 2 * std::sqrt(3.0));
   for (Point& p : pts) p += Point(g(rng), g(rng), g(rng));
   Options raw;
@@ -149,7 +152,12 @@ TEST(TriangleIntersections, NoisyCrustAsWrittenMatchesCgalAndTheFocusIsASubset) 
   raw.repair_self_intersections = false;
   TriangleMesh mesh = triangulate(reconstruct(pts, raw).crust);
   for (Point& v : mesh.vertices) v = v.cast<float>().cast<double>();
-  mesh = manifold_part(mesh);  // fans from the first corner can repeat an edge
+  return mesh;
+}
+
+TEST(TriangleIntersections, NoisyCrustAsWrittenMatchesCgalAndTheFocusIsASubset) {
+  // Fans from the first corner can repeat an edge.
+  const TriangleMesh mesh = manifold_part(noisy_crust_as_written(8000, 99));
   const auto pairs = find_triangle_intersections(mesh.vertices, mesh.triangles);
   const SelfIntersectionCount reference = self_intersections(mesh);
   ASSERT_EQ(reference.not_added, 0u);
@@ -162,6 +170,46 @@ TEST(TriangleIntersections, NoisyCrustAsWrittenMatchesCgalAndTheFocusIsASubset) 
   for (const auto& p : pairs)
     if (focus[p.first] || focus[p.second]) expected.push_back(p);
   EXPECT_EQ(find_triangle_intersections(mesh.vertices, mesh.triangles, &focus), expected);
+}
+
+// After a local change (corners renumbered, a patch moved, triangles
+// taken out and put in, one corner split in two at the same place), the
+// pairs found from the earlier ones are the pairs found from scratch.
+TEST(TriangleIntersections, UpdatedPairsAreThePairsFoundAfresh) {
+  const TriangleMesh before = noisy_crust_as_written(6000, 7);
+  std::mt19937 rng(7);
+  const double clearance = 2e-3;
+  internal::TriangleContacts found;
+  found.meeting = find_triangle_intersections(before.vertices, before.triangles, nullptr, clearance, &found.near);
+  ASSERT_GT(found.meeting.size(), 0u);
+  ASSERT_GT(found.near.size(), 0u);
+
+  TriangleMesh after = before;
+  std::vector<Index> order(after.vertices.size());
+  std::iota(order.begin(), order.end(), Index(0));
+  std::shuffle(order.begin(), order.end(), rng);
+  for (std::size_t v = 0; v < order.size(); ++v) after.vertices[order[v]] = before.vertices[v];
+  for (auto& t : after.triangles)
+    for (Index& c : t) c = order[c];
+  const Point centre = after.vertices[after.triangles[0][0]];
+  for (Point& v : after.vertices)
+    if ((v - centre).norm() < 0.15) v += 0.02 * v.normalized();
+  after.triangles.erase(after.triangles.begin() + 100, after.triangles.begin() + 140);
+  after.triangles.push_back({after.triangles[500][0], after.triangles[900][1], after.triangles[1300][2]});
+  // Split the corner of the first triangle that is also in others: its
+  // triangles now meet at a point that is no longer a shared corner.
+  const Index split = after.triangles[2000][1];
+  after.vertices.push_back(after.vertices[split]);
+  after.triangles[2000][1] = Index(after.vertices.size() - 1);
+  std::shuffle(after.triangles.begin(), after.triangles.end(), rng);
+
+  internal::TriangleContacts fresh;
+  fresh.meeting = find_triangle_intersections(after.vertices, after.triangles, nullptr, clearance, &fresh.near);
+  const internal::TriangleContacts updated = internal::updated_triangle_intersections(
+      {before.vertices, before.triangles}, found, {after.vertices, after.triangles}, clearance);
+  EXPECT_NE(fresh.meeting.size(), found.meeting.size()) << "the change must change the pairs";
+  EXPECT_EQ(updated.meeting, fresh.meeting);
+  EXPECT_EQ(updated.near, fresh.near);
 }
 
 }  // namespace

@@ -26,6 +26,35 @@ struct VertexPolygons {
 
 std::uint64_t edge_key(Index a, Index b) { return std::uint64_t(a) << 32 | b; }
 
+constexpr Index kNoVertex = ~Index(0);
+
+// Polygon f has the edge from a to b.
+bool has_edge(const Polygons& faces, std::uint32_t f, Index a, Index b) {
+  for (std::uint32_t k = 0, n = faces.degree(f); k < n; ++k)
+    if (faces.begin(f)[k] == a && faces.begin(f)[(k + 1) % n] == b) return true;
+  return false;
+}
+
+// The edges with no polygon on their other side (looked up through the
+// polygons around their end: a hash of all edges took 2 s on the whole
+// Happy Buddha).
+std::vector<std::array<Index, 2>> border_edges(const Crust& part) {
+  const VertexPolygons around(part);
+  const Polygons& faces = part.faces;
+  std::vector<std::array<Index, 2>> border;
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    for (std::uint32_t k = 0, n = faces.degree(f); k < n; ++k) {
+      const Index a = faces.begin(f)[k], b = faces.begin(f)[(k + 1) % n];
+      bool paired = false;
+      for (std::uint32_t i = around.first[b]; i < around.first[b + 1] && !paired; ++i)
+        paired = has_edge(faces, around.polygon[i], b, a);
+      if (!paired) border.push_back({a, b});
+    }
+  std::sort(border.begin(), border.end());
+  border.erase(std::unique(border.begin(), border.end()), border.end());
+  return border;
+}
+
 }  // namespace
 
 CrustRegion cut_region(const Crust& crust, const std::vector<std::int64_t>& seeds, int rings) {
@@ -43,30 +72,23 @@ CrustRegion cut_region(const Crust& crust, const std::vector<std::int64_t>& seed
           if (!region.in_region[around.polygon[k]]) region.in_region[around.polygon[k]] = 1, next.push_back(around.polygon[k]);
     front = std::move(next);
   }
-  std::unordered_map<Index, Index> part_vertex;
+  std::vector<Index> part_vertex(crust.vertices.size(), kNoVertex);
   std::vector<Index> corners;
   for (std::size_t f = 0; f < crust.faces.size(); ++f) {
     if (!region.in_region[f]) continue;
     corners.clear();
     for (const Index* c = crust.faces.begin(f); c != crust.faces.end(f); ++c) {
-      const auto [at, added] = part_vertex.emplace(*c, Index(region.crust_vertex.size()));
-      if (added) region.crust_vertex.push_back(*c), region.part.vertices.push_back(crust.vertices[*c]);
-      corners.push_back(at->second);
+      Index& at = part_vertex[*c];
+      if (at == kNoVertex)
+        at = Index(region.crust_vertex.size()), region.crust_vertex.push_back(*c),
+        region.part.vertices.push_back(crust.vertices[*c]);
+      corners.push_back(at);
     }
     region.part.faces.add(corners.data(), corners.data() + corners.size());
     region.part.inner_pole.push_back(crust.inner_pole[f]);
     region.part.outer_pole.push_back(crust.outer_pole[f]);
   }
-  // Border: an edge whose reverse no part polygon has.
-  std::unordered_map<std::uint64_t, std::uint8_t> edges;
-  const Polygons& faces = region.part.faces;
-  for (std::size_t f = 0; f < faces.size(); ++f)
-    for (std::uint32_t k = 0, n = faces.degree(f); k < n; ++k)
-      edges[edge_key(faces.begin(f)[k], faces.begin(f)[(k + 1) % n])] = 1;
-  for (const auto& [key, unused] : edges) {
-    const Index a = Index(key >> 32), b = Index(key & 0xffffffffu);
-    if (!edges.count(edge_key(b, a))) region.border.push_back({a, b});
-  }
+  region.border = border_edges(region.part);
   return region;
 }
 

@@ -10,6 +10,7 @@
 #include <deque>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <tuple>
 #include <vector>
@@ -221,21 +222,28 @@ double clearance_of(const std::vector<Point>& vertices) {
 }
 
 // The crust's triangles as written, and those of its pairs that meet or
-// are near (closer than the clearance, not touching); with first_changed
-// above 0, only the pairs with a triangle of the polygons from there on.
+// are near (closer than the clearance, not touching).
 struct Contacts {
   WrittenTriangles written;
   std::vector<TriangleIndexPair> meeting, near;
 };
 
-Contacts contacts_as_written(const Crust& crust, const Written& as_written, double clearance,
-                             std::size_t first_changed = 0) {
+Contacts contacts_as_written(const Crust& crust, const Written& as_written, double clearance) {
   Contacts c{written_triangles(crust, as_written), {}, {}};
-  const WrittenTriangles& w = c.written;
-  std::vector<std::uint8_t> changed(w.triangles.size());
-  for (std::size_t t = 0; t < changed.size(); ++t) changed[t] = std::size_t(w.polygon_of[t]) >= first_changed;
-  c.meeting = find_triangle_intersections(w.points, w.triangles, first_changed > 0 ? &changed : nullptr,
-                                          clearance, &c.near);
+  c.meeting = find_triangle_intersections(c.written.points, c.written.triangles, nullptr, clearance, &c.near);
+  return c;
+}
+
+// The same, found from the contacts before a repair changed a part of the
+// crust: on the Happy Buddha's 1.7 million triangles a check of the whole
+// took 2.8 s, and the repair checked it again after every step.
+Contacts contacts_after_change(const Contacts& before, const Crust& crust, const Written& as_written,
+                               double clearance) {
+  Contacts c{written_triangles(crust, as_written), {}, {}};
+  TriangleContacts now = updated_triangle_intersections({before.written.points, before.written.triangles},
+                                                        {before.meeting, before.near},
+                                                        {c.written.points, c.written.triangles}, clearance);
+  c.meeting = std::move(now.meeting), c.near = std::move(now.near);
   return c;
 }
 
@@ -285,6 +293,12 @@ struct PassEffort {
   bool collapse_tiny = false;    // first collapses edges of a few float steps around them
   bool unfold = false;           // first flips an edge of faces folded over all their neighbours
 };
+
+// Two efforts that differ only in what they accept run the same pass.
+bool same_pass(const PassEffort& a, const PassEffort& b) {
+  return a.growth_steps == b.growth_steps && a.keep_genus == b.keep_genus &&
+         a.reshape_slivers == b.reshape_slivers && a.collapse_tiny == b.collapse_tiny && a.unfold == b.unfold;
+}
 
 // Slivers: an angle over 175 degrees (a cap), or an edge over 100 times
 // shorter than the longest (a needle). Coplanar samples leave polygons with
@@ -509,9 +523,18 @@ EmbeddingCounts repair(Mesh& mesh, const std::vector<Face>& bad_faces, std::size
   const std::size_t last_effort = efforts.size() - 1;
   std::size_t effort = 0;
   std::vector<std::pair<Face, Face>> pairs;
+  // A pass that an effort after it repeats is kept for it (on the whole
+  // Happy Buddha a pass took 10 s); a pass that fails leaves the mesh as it
+  // made it.
+  std::optional<std::pair<Mesh, std::vector<std::pair<Face, Face>>>> kept;
+  std::size_t kept_effort = 0;
   for (;; ++effort) {
-    pairs = repair_pass(mesh, bad_faces, 2, efforts[effort], before, as_written);
+    if (kept && same_pass(efforts[kept_effort], efforts[effort])) std::tie(mesh, pairs) = *kept;
+    else pairs = repair_pass(mesh, bad_faces, 2, efforts[effort], before, as_written);
     if (helped(pairs, pairs_found, efforts[effort])) break;
+    const auto repeated = [&](const PassEffort& later) { return same_pass(later, efforts[effort]); };
+    if (std::any_of(efforts.begin() + effort + 1, efforts.end(), repeated))
+      kept.emplace(std::move(mesh), pairs), kept_effort = effort;
     mesh = original;
     if (effort == last_effort) {  // undone: the crust as it was, as written
       round_as_written(mesh, as_written);
@@ -754,11 +777,12 @@ struct PairsLeft {
 // rounding puts a corner a fraction of a step from a plane), or cross by
 // less than a float step, are pushed apart. A pair whose move makes a new
 // contact is not moved; a few rounds while that helps. The crust is as
-// written on return. `start`: the contacts of the crust as it is.
-PairsLeft separate_near_sheets(Crust& crust, const Written& as_written, double clearance, Contacts start) {
+// written on return. `contacts`: those of the crust as it is, on return
+// those of the crust as pushed.
+void separate_near_sheets(Crust& crust, const Written& as_written, double clearance, Contacts& contacts) {
   for (Point& v : crust.vertices) v = as_written(v);
-  WrittenTriangles w = std::move(start.written);
-  std::vector<TriangleIndexPair> meeting = std::move(start.meeting), near = std::move(start.near);
+  WrittenTriangles w = std::move(contacts.written);
+  std::vector<TriangleIndexPair> meeting = std::move(contacts.meeting), near = std::move(contacts.near);
   const double distance = 2 * clearance + 2 * as_written.step();
   for (int round = 0; round < 6; ++round) {
     std::vector<TriangleIndexPair> movable = near;
@@ -788,7 +812,7 @@ PairsLeft separate_near_sheets(Crust& crust, const Written& as_written, double c
     if (!helped) break;
     near = std::move(left), meeting = std::move(meet);
   }
-  return {meeting.size(), near.size()};
+  contacts = {std::move(w), std::move(meeting), std::move(near)};
 }
 
 // CGAL's repair on a part of the crust, as a triangle mesh; false if the
@@ -836,29 +860,24 @@ bool repair_around(Crust& crust, const std::vector<std::int64_t>& bad_polygons, 
 // or after it if pairs are left: cutting a handle needs the whole surface
 // (in a part, a handle through the border is none, and CGAL's cuts go
 // wrong: Berger daratech keeps 91 pairs). The crust as written on return.
-EmbeddingCounts repair_crossings(Crust& crust, const std::vector<std::int64_t>& bad_polygons,
-                                 std::size_t pairs_found, const Written& as_written, double clearance,
-                                 TinyEdges tiny) {
+EmbeddingCounts repair_crossings(Crust& crust, const Contacts& found, const std::vector<std::int64_t>& bad_polygons,
+                                 const Written& as_written, double clearance, TinyEdges tiny) {
   constexpr int kAll = std::numeric_limits<int>::max();
-  const std::size_t polygons_before = crust.faces.size();
+  const std::size_t pairs_found = found.meeting.size();
   EmbeddingCounts counts{pairs_found, pairs_found, 0};
   if (!repair_around(crust, bad_polygons, 16, Scope::kRegion, tiny, pairs_found, as_written, counts)) {
     repair_around(crust, bad_polygons, kAll, Scope::kWholeSurface, tiny, pairs_found, as_written, counts);
-    counts.polygons_as_before = polygons_before - counts.faces_retriangulated;
   } else if (counts.pairs_left > 0 && counts.pairs_left < pairs_found) {
     // Pairs left after passes that helped (passes that all failed would
     // fail there too: two partial bunny scans): the whole surface goes on
     // from the region's work.
-    const Contacts left = contacts_as_written(crust, as_written, clearance);
+    const Contacts left = contacts_after_change(found, crust, as_written, clearance);
     EmbeddingCounts rest;
     counts.pairs_left = left.meeting.size();
     if (!left.meeting.empty() && repair_around(crust, polygons_not_embedded(left), kAll,
                                                Scope::kWholeSurfaceAfterRegion, tiny, left.meeting.size(),
                                                as_written, rest))
       counts.pairs_left = rest.pairs_left, counts.faces_retriangulated += rest.faces_retriangulated;
-    counts.polygons_as_before = 0;
-  } else {
-    counts.polygons_as_before = polygons_before - counts.faces_retriangulated;
   }
   for (Point& v : crust.vertices) v = as_written(v);
   return counts;
@@ -880,30 +899,25 @@ EmbeddingCounts embed(Crust& crust, Contacts contacts, const Written& as_written
   for (int round = 0; round < 4; ++round) {
     const std::vector<std::int64_t> bad_polygons = polygons_not_embedded(contacts);
     if (!bad_polygons.empty() && bad_polygons.size() * 50 <= crust.faces.size()) {
-      const EmbeddingCounts repaired =
-          repair_crossings(crust, bad_polygons, contacts.meeting.size(), as_written, clearance, tiny);
+      const EmbeddingCounts repaired = repair_crossings(crust, contacts, bad_polygons, as_written, clearance, tiny);
       counts.faces_retriangulated += repaired.faces_retriangulated;
-      // A repair that left no pair and followed no near pair leaves contacts,
-      // if any, only among the polygons it made (written last).
-      const bool only_new = round == 0 && near_found == 0 && repaired.pairs_left == 0;
-      const std::size_t first_changed = only_new ? repaired.polygons_as_before : 0;
-      contacts = contacts_as_written(crust, as_written, clearance, first_changed);
+      contacts = contacts_after_change(contacts, crust, as_written, clearance);
     }
-    const PairsLeft now = separate_near_sheets(crust, as_written, clearance, std::move(contacts));
+    separate_near_sheets(crust, as_written, clearance, contacts);
+    const PairsLeft now{contacts.meeting.size(), contacts.near.size()};
     const bool better = now.meeting + now.near < left.meeting + left.near;
     left = now;
     // Only near pairs left: the push could not part them, and merging
     // their tiny edges is tried once; crossings left: again while it helps.
     const bool only_near = now.meeting == 0;
     if (now.near + now.meeting == 0 || (only_near ? untangled : !better)) break;
-    contacts = contacts_as_written(crust, as_written, clearance);
     if (only_near) {
       untangled = true;
       EmbeddingCounts merged;
       if (repair_around(crust, polygons_of(contacts.written, contacts.near), 2, Scope::kTangles, tiny,
                         contacts.near.size(), as_written, merged))
         counts.faces_retriangulated += merged.faces_retriangulated;
-      contacts = contacts_as_written(crust, as_written, clearance);
+      contacts = contacts_after_change(contacts, crust, as_written, clearance);
     }
   }
   counts.pairs_found += near_found;

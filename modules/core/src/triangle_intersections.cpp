@@ -360,27 +360,35 @@ void test_from_above(const FloatBox& box, std::uint32_t u, const Box& box_of_u, 
   }
 }
 
-// The triangles with an area (the others are the pairs (t, t)) and their
-// boxes.
-std::vector<std::uint32_t> live_triangles(const std::vector<Point>& vertices,
-                                          const std::vector<std::array<Index, 3>>& triangles,
-                                          const ExactTest& exact, std::vector<Box>& boxes,
-                                          std::vector<TriangleIndexPair>& degenerate) {
-  boxes.resize(triangles.size());
-  std::vector<std::uint8_t> flat(triangles.size());
+// The triangles' boxes, grown by half the clearance each (the boxes of
+// near triangles overlap).
+std::vector<Box> triangle_boxes(const std::vector<Point>& vertices, const std::vector<std::array<Index, 3>>& triangles,
+                                double clearance) {
+  std::vector<Box> boxes(triangles.size());
   parallel_range(0, triangles.size(), [&](std::size_t t) {
-    flat[t] = exact.degenerate(std::uint32_t(t));
     for (int k = 0; k < 3; ++k) {
       const auto [lo, hi] = std::minmax({vertices[triangles[t][0]][k], vertices[triangles[t][1]][k],
                                          vertices[triangles[t][2]][k]});
-      boxes[t].lo[k] = lo, boxes[t].hi[k] = hi;
+      boxes[t].lo[k] = lo - clearance / 2, boxes[t].hi[k] = hi + clearance / 2;
     }
   });
+  return boxes;
+}
+
+// Of the triangles flagged in `candidate` (all without it), those with an
+// area; the others are the pairs (t, t).
+std::vector<std::uint32_t> live_triangles(std::size_t count, const ExactTest& exact,
+                                          const std::vector<std::uint8_t>* candidate,
+                                          std::vector<TriangleIndexPair>& degenerate) {
+  std::vector<std::uint8_t> flat(count);
+  parallel_range(0, count, [&](std::size_t t) {
+    flat[t] = (!candidate || (*candidate)[t]) && exact.degenerate(std::uint32_t(t));
+  });
   std::vector<std::uint32_t> live;
-  live.reserve(triangles.size());
-  for (std::uint32_t t = 0; t < triangles.size(); ++t) {
+  live.reserve(candidate ? 0 : count);
+  for (std::uint32_t t = 0; t < count; ++t) {
     if (flat[t]) degenerate.emplace_back(t, t);
-    else live.push_back(t);
+    else if (!candidate || (*candidate)[t]) live.push_back(t);
   }
   return live;
 }
@@ -439,16 +447,20 @@ class FocusCubes {
   std::vector<std::uint64_t> cubes_;
 };
 
-std::vector<std::uint32_t> near_focus(const std::vector<Box>& boxes, const std::vector<std::uint32_t>& live,
-                                      const std::vector<std::uint8_t>& focus) {
-  std::vector<std::uint32_t> focused;
-  for (std::uint32_t t : live)
-    if (focus[t]) focused.push_back(t);
+// The focus triangles with an area, and those of the others whose boxes
+// are near theirs (the exact test for an area only on those).
+std::vector<std::uint32_t> near_focus(const std::vector<Box>& boxes, const ExactTest& exact,
+                                      const std::vector<std::uint8_t>& focus,
+                                      std::vector<TriangleIndexPair>& degenerate) {
+  const std::vector<std::uint32_t> focused = live_triangles(boxes.size(), exact, &focus, degenerate);
   if (focused.empty()) return focused;
   const FocusCubes cubes(boxes, focused);
-  std::vector<std::uint32_t> near;
-  for (std::uint32_t t : live)
-    if (focus[t] || cubes.near(boxes[t])) near.push_back(t);
+  std::vector<std::uint8_t> candidate(boxes.size());
+  parallel_range(0, boxes.size(), [&](std::size_t t) { candidate[t] = !focus[t] && cubes.near(boxes[t]); });
+  std::vector<TriangleIndexPair> others_flat;  // not in focus: not reported
+  std::vector<std::uint32_t> near = live_triangles(boxes.size(), exact, &candidate, others_flat);
+  near.insert(near.end(), focused.begin(), focused.end());
+  std::sort(near.begin(), near.end());
   return near;
 }
 
@@ -496,18 +508,11 @@ std::vector<TriangleIndexPair> find_triangle_intersections(
   if (!near) clearance = 0;
   const auto in_focus = [&](std::uint32_t t) { return !focus || (*focus)[t]; };
   const ExactTest exact(vertices, triangles);
-  std::vector<Box> boxes;
+  const std::vector<Box> boxes = triangle_boxes(vertices, triangles, std::max(clearance, 0.0));
   std::vector<TriangleIndexPair> pairs;
-  std::vector<std::uint32_t> live = live_triangles(vertices, triangles, exact, boxes, pairs);
+  const std::vector<std::uint32_t> live =
+      focus ? near_focus(boxes, exact, *focus, pairs) : live_triangles(triangles.size(), exact, nullptr, pairs);
   if (near) near->clear();
-  if (clearance > 0)  // the boxes of near triangles overlap
-    for (Box& b : boxes)
-      for (int k = 0; k < 3; ++k) b.lo[k] -= clearance / 2, b.hi[k] += clearance / 2;
-  if (focus) {
-    pairs.erase(std::remove_if(pairs.begin(), pairs.end(), [&](auto p) { return !in_focus(p.first); }),
-                pairs.end());
-    live = near_focus(boxes, live, *focus);
-  }
   if (live.empty()) return pairs;
   const Grid grid = make_grid(boxes, live);
   std::vector<int> level(triangles.size(), 0), live_levels;

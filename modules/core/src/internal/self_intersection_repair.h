@@ -11,9 +11,6 @@ struct EmbeddingCounts {
   std::size_t pairs_found = 0;  // crossing, touching, degenerate or near triangle pairs
   std::size_t pairs_left = 0;   // after the repair (0 unless it failed)
   std::size_t faces_retriangulated = 0;  // polygons written as triangles instead
-  // The crust's first polygons as they were before the repair, written
-  // before all it made (0: not known).
-  std::size_t polygons_as_before = 0;
 };
 
 // The crust exactly as it is written out: vertices rounded to float (the

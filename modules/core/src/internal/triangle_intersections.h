@@ -45,4 +45,25 @@ struct WidestGap {
 };
 WidestGap widest_gap(const std::array<Point, 3>& a, const std::array<Point, 3>& b);
 
+// A set of triangles and the pairs find_triangle_intersections gave for it
+// (with `near` at some clearance).
+struct TriangleContacts {
+  std::vector<TriangleIndexPair> meeting, near;
+};
+struct TriangleSoup {
+  const std::vector<Point>& vertices;
+  const std::vector<std::array<Index, 3>>& triangles;
+};
+
+// What find_triangle_intersections(after, no focus, clearance, &near)
+// gives, found from the pairs of an earlier set: a triangle of `after`
+// whose corners stand where corners of `before` stood, joined as one of
+// its triangles was, keeps that triangle's pairs among such triangles; the
+// others are tested against all. A corner counts as the same only where no
+// other corner of either set shares its coordinates, so the corners two
+// kept triangles share are the ones they shared before. After a local
+// repair, the work of the check is the changed part's, not the surface's.
+TriangleContacts updated_triangle_intersections(const TriangleSoup& before, const TriangleContacts& found_before,
+                                                const TriangleSoup& after, double clearance);
+
 }  // namespace powercrust::internal
