@@ -28,6 +28,8 @@ powercrust_module_library(core
   src/triangle_intersections_update.cpp
   src/crust_region.cpp
   src/self_intersection_repair.cpp
+  src/written_crust.cpp
+  src/near_sheet_push.cpp
   src/intentional_holes.cpp
   src/offset_surface.cpp
   src/medial_axis_simplification.cpp

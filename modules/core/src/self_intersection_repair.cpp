@@ -25,9 +25,10 @@
 
 #include "internal/crust_cleanup.h"
 #include "internal/crust_region.h"
+#include "internal/near_sheet_push.h"
 #include "internal/parallel_blocks.h"
 #include "internal/self_intersection_repair.h"
-#include "internal/triangle_intersections.h"
+#include "internal/written_crust.h"
 
 namespace powercrust::internal {
 namespace {
@@ -41,39 +42,10 @@ using Halfedge = Mesh::Halfedge_index;
 using VertexIndex = Mesh::Vertex_index;
 using PolygonMap = Mesh::Property_map<Face, std::int64_t>;
 
-// Float, when every coordinate fits; the doubles otherwise. (The float
-// goes through memory: GCC 12 at -O3 was seen to drop the round trip.)
-double float_rounded(double x) {
-  volatile float f = static_cast<float>(x);
-  const double r = f;
-  return std::isfinite(r) ? r : x;
+P3 written_point(const Written& as_written, const P3& p) {
+  const Point q = as_written(Point(p.x(), p.y(), p.z()));
+  return P3(q.x(), q.y(), q.z());
 }
-
-// The coordinates as the output formats hold them: float, unless float
-// would crush the shape (a float step above 1e-6 of its diagonal, as far
-// from the origin); then the doubles stay, and so does this check on them.
-class Written {
- public:
-  explicit Written(const std::vector<Point>& vertices) {
-    Eigen::AlignedBox3d box;
-    for (const Point& v : vertices) box.extend(v);
-    const double far = std::max(box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff());
-    step_ = std::ldexp(far, -23);
-    floats_ = !box.isEmpty() && step_ <= 1e-6 * box.diagonal().norm();
-  }
-  Point operator()(const Point& p) const {
-    return floats_ ? Point(float_rounded(p.x()), float_rounded(p.y()), float_rounded(p.z())) : p;
-  }
-  P3 operator()(const P3& p) const {
-    return floats_ ? P3(float_rounded(p.x()), float_rounded(p.y()), float_rounded(p.z())) : p;
-  }
-  // The longest step between two written coordinates (0 for doubles).
-  double step() const { return floats_ ? step_ : 0.0; }
-
- private:
-  bool floats_ = true;
-  double step_ = 0;
-};
 
 // Twice the area over the squared longest edge: 0 for a flat triangle.
 double shape_quality(const Point& a, const Point& b, const Point& c) {
@@ -191,73 +163,6 @@ std::vector<std::pair<Face, Face>> bad_pairs(const Mesh& mesh, const MeshSnapsho
   return pairs;
 }
 
-// The crust's triangles as written: float corners, each polygon's fan.
-struct WrittenTriangles {
-  std::vector<Point> points;
-  std::vector<std::array<Index, 3>> triangles;
-  std::vector<std::int64_t> polygon_of;
-};
-
-WrittenTriangles written_triangles(const Crust& crust, const Written& as_written) {
-  WrittenTriangles w;
-  w.points.resize(crust.vertices.size());
-  parallel_range(0, w.points.size(), [&](std::size_t v) { w.points[v] = as_written(crust.vertices[v]); });
-  for (std::size_t f = 0; f < crust.faces.size(); ++f) {
-    const Index* c = crust.faces.begin(f);
-    for (std::uint32_t k = 1; k + 1 < crust.faces.degree(f); ++k) {
-      w.triangles.push_back({c[0], c[k], c[k + 1]});
-      w.polygon_of.push_back(std::int64_t(f));
-    }
-  }
-  return w;
-}
-
-// Sheets of the surface closer than this are pushed apart: 2e-9 of the
-// diagonal, twice the tolerance of the project's evaluation tools for
-// touching triangles (below a float step for coordinates far out).
-double clearance_of(const std::vector<Point>& vertices) {
-  Eigen::AlignedBox3d box;
-  for (const Point& v : vertices) box.extend(v);
-  return box.isEmpty() ? 0.0 : 2e-9 * box.diagonal().norm();
-}
-
-// The crust's triangles as written, and those of its pairs that meet or
-// are near (closer than the clearance, not touching).
-struct Contacts {
-  WrittenTriangles written;
-  std::vector<TriangleIndexPair> meeting, near;
-};
-
-Contacts contacts_as_written(const Crust& crust, const Written& as_written, double clearance) {
-  Contacts c{written_triangles(crust, as_written), {}, {}};
-  c.meeting = find_triangle_intersections(c.written.points, c.written.triangles, nullptr, clearance, &c.near);
-  return c;
-}
-
-// The same, found from the contacts before a repair changed a part of the
-// crust: on the Happy Buddha's 1.7 million triangles a check of the whole
-// took 2.8 s, and the repair checked it again after every step.
-Contacts contacts_after_change(const Contacts& before, const Crust& crust, const Written& as_written,
-                               double clearance) {
-  Contacts c{written_triangles(crust, as_written), {}, {}};
-  TriangleContacts now = updated_triangle_intersections({before.written.points, before.written.triangles},
-                                                        {before.meeting, before.near},
-                                                        {c.written.points, c.written.triangles}, clearance);
-  c.meeting = std::move(now.meeting), c.near = std::move(now.near);
-  return c;
-}
-
-// The polygons with a triangle in a meeting pair.
-std::vector<std::int64_t> polygons_of(const WrittenTriangles& w, const std::vector<TriangleIndexPair>& pairs) {
-  std::vector<std::int64_t> polygons;
-  for (const auto& [a, b] : pairs) polygons.push_back(w.polygon_of[a]), polygons.push_back(w.polygon_of[b]);
-  std::sort(polygons.begin(), polygons.end());
-  polygons.erase(std::unique(polygons.begin(), polygons.end()), polygons.end());
-  return polygons;
-}
-
-std::vector<std::int64_t> polygons_not_embedded(const Contacts& c) { return polygons_of(c.written, c.meeting); }
-
 // The faces given and those up to rings faces away (by edges).
 std::set<Face> region_around(const Mesh& mesh, std::vector<Face> front, int rings) {
   std::set<Face> region(front.begin(), front.end());
@@ -280,7 +185,7 @@ std::vector<Face> faces_of(const std::vector<std::pair<Face, Face>>& pairs) {
 }
 
 void round_as_written(Mesh& mesh, const Written& as_written) {
-  for (VertexIndex v : mesh.vertices()) mesh.point(v) = as_written(mesh.point(v));
+  for (VertexIndex v : mesh.vertices()) mesh.point(v) = written_point(as_written, mesh.point(v));
 }
 
 // How hard a pass of CGAL's repair tries: its region grows this many
@@ -518,7 +423,7 @@ EmbeddingCounts repair(Mesh& mesh, const std::vector<Face>& bad_faces, std::size
   };
   EmbeddingCounts counts{pairs_found, pairs_found, 0};
   MeshSnapshot before = snapshot(mesh);
-  for (P3& p : before.points) p = as_written(p);
+  for (P3& p : before.points) p = written_point(as_written, p);
   const Mesh original = mesh;
   const std::size_t last_effort = efforts.size() - 1;
   std::size_t effort = 0;
@@ -665,155 +570,9 @@ Crust crust_from_mesh(const Crust& before, const Mesh& mesh, PolygonMap& polygon
   return out;
 }
 
-// The axis along which a pair is moved apart, as tried in turn: that of
-// their widest gap (widest_gap), then each triangle's normal. Near
-// collinear edges of two sheets (coplanar samples put whole fans of the
-// crust in one plane) give the widest gap along an edge's in-plane normal,
-// where the move runs into the sheet's own neighbours: off the plane it
-// does not.
-enum class MoveAxis { kWidestGap, kNormalOfFirst, kNormalOfSecond };
-constexpr MoveAxis kMoveAxes[] = {MoveAxis::kWidestGap, MoveAxis::kNormalOfFirst,
-                                  MoveAxis::kNormalOfSecond};
-
-// A unit normal of t, pointing from `other`'s side to t's (zero if flat).
-Point normal_away(const std::array<Point, 3>& t, const std::array<Point, 3>& other) {
-  Point n = (t[1] - t[0]).cross(t[2] - t[0]);
-  if (!(n.norm() > 0)) return Point::Zero();
-  n.normalize();
-  const Point gap = (t[0] + t[1] + t[2] - other[0] - other[1] - other[2]) / 3;
-  return gap.dot(n) < 0 ? Point(-n) : n;
-}
-
-// The move of each pair: its two triangles apart along the axis, each by
-// half the distance, plus half the overlap where they cross by less than
-// that. Along the widest gap's axis the gap grows by the whole distance,
-// and with it the distance of the triangles.
-std::vector<Point> pair_moves(const WrittenTriangles& w, const std::vector<TriangleIndexPair>& near,
-                              double distance, MoveAxis along) {
-  std::vector<Point> away(near.size());
-  for (std::size_t i = 0; i < near.size(); ++i) {
-    const auto [a, b] = near[i];
-    std::array<Point, 3> ta, tb;
-    for (int k = 0; k < 3; ++k) ta[k] = w.points[w.triangles[a][k]], tb[k] = w.points[w.triangles[b][k]];
-    const WidestGap widest = widest_gap(ta, tb);
-    const double overlap = widest.gap < 0 && -widest.gap < distance ? -widest.gap : 0;
-    const Point axis = along == MoveAxis::kWidestGap       ? Point(widest.axis)
-                       : along == MoveAxis::kNormalOfFirst ? normal_away(ta, tb)
-                                                           : Point(-normal_away(tb, ta));
-    away[i] = widest.gap > -INFINITY ? Point(axis * (distance + overlap) / 2) : Point::Zero();
-  }
-  return away;
-}
-
-// The crust's corners with the moves of the chosen pairs applied (a corner
-// in several pairs moves by their sum, at most 1.5 times one move), as
-// written.
-std::vector<Point> moved_corners(const std::vector<Point>& vertices, const WrittenTriangles& w,
-                                 const std::vector<TriangleIndexPair>& near, const std::vector<Point>& away,
-                                 const std::vector<std::uint8_t>& chosen, const Written& as_written) {
-  std::vector<Point> shift(vertices.size(), Point::Zero());
-  double longest = 0;
-  for (std::size_t i = 0; i < near.size(); ++i) {
-    if (!chosen[i]) continue;
-    longest = std::max(longest, away[i].norm());
-    for (int k = 0; k < 3; ++k) shift[w.triangles[near[i].first][k]] += away[i], shift[w.triangles[near[i].second][k]] -= away[i];
-  }
-  std::vector<Point> out = vertices;
-  for (std::size_t v = 0; v < out.size(); ++v) {
-    const double length = shift[v].norm();
-    if (length > 0) out[v] = as_written(out[v] + shift[v] * std::min(1.0, 1.5 * longest / length));
-  }
-  return out;
-}
-
-// Pairs whose moved corners are corners of a triangle in a new contact
-// are moved no more.
-void unchoose_contacts(const std::vector<TriangleIndexPair>& meet, const std::vector<TriangleIndexPair>& before,
-                       const WrittenTriangles& w, const std::vector<TriangleIndexPair>& near,
-                       std::vector<std::uint8_t>& chosen) {
-  std::vector<std::uint8_t> in_contact(w.points.size(), 0);
-  for (const TriangleIndexPair& p : meet)
-    if (!std::binary_search(before.begin(), before.end(), p))
-      for (std::uint32_t t : {p.first, p.second})
-        for (Index v : w.triangles[t]) in_contact[v] = 1;
-  for (std::size_t i = 0; i < near.size(); ++i)
-    for (std::uint32_t t : {near[i].first, near[i].second})
-      for (Index v : w.triangles[t])
-        if (in_contact[v]) chosen[i] = 0;
-}
-
-bool share_a_corner(const WrittenTriangles& w, const TriangleIndexPair& p) {
-  const auto& a = w.triangles[p.first];
-  const auto& b = w.triangles[p.second];
-  return std::any_of(a.begin(), a.end(), [&](Index v) { return std::find(b.begin(), b.end(), v) != b.end(); });
-}
-
-// The meeting and near pairs after some corners moved: the pairs before
-// among unmoved triangles, and those of the moved triangles found anew.
-std::pair<std::vector<TriangleIndexPair>, std::vector<TriangleIndexPair>> contacts_after_move(
-    const WrittenTriangles& before, const WrittenTriangles& after, const std::vector<TriangleIndexPair>& meeting,
-    const std::vector<TriangleIndexPair>& near, double clearance) {
-  std::vector<std::uint8_t> moved(after.triangles.size(), 0);
-  for (std::size_t t = 0; t < moved.size(); ++t)
-    for (Index v : after.triangles[t]) moved[t] |= after.points[v] != before.points[v];
-  std::vector<TriangleIndexPair> near_now;
-  std::vector<TriangleIndexPair> meet_now =
-      find_triangle_intersections(after.points, after.triangles, &moved, clearance, &near_now);
-  const auto keep_unmoved = [&](const std::vector<TriangleIndexPair>& old, std::vector<TriangleIndexPair>& now) {
-    for (const TriangleIndexPair& p : old)
-      if (!moved[p.first] && !moved[p.second]) now.push_back(p);
-    std::sort(now.begin(), now.end());
-  };
-  keep_unmoved(meeting, meet_now);
-  keep_unmoved(near, near_now);
-  return {std::move(meet_now), std::move(near_now)};
-}
-
 struct PairsLeft {
   std::size_t meeting = 0, near = 0;
 };
-
-// Two sheets that come closer than the clearance without touching (float
-// rounding puts a corner a fraction of a step from a plane), or cross by
-// less than a float step, are pushed apart. A pair whose move makes a new
-// contact is not moved; a few rounds while that helps. The crust is as
-// written on return. `contacts`: those of the crust as it is, on return
-// those of the crust as pushed.
-void separate_near_sheets(Crust& crust, const Written& as_written, double clearance, Contacts& contacts) {
-  for (Point& v : crust.vertices) v = as_written(v);
-  WrittenTriangles w = std::move(contacts.written);
-  std::vector<TriangleIndexPair> meeting = std::move(contacts.meeting), near = std::move(contacts.near);
-  const double distance = 2 * clearance + 2 * as_written.step();
-  for (int round = 0; round < 6; ++round) {
-    std::vector<TriangleIndexPair> movable = near;
-    for (const TriangleIndexPair& p : meeting)
-      if (p.first != p.second && !share_a_corner(w, p)) movable.push_back(p);
-    if (movable.empty()) break;
-    std::vector<TriangleIndexPair> left, meet;
-    bool helped = false;
-    for (const MoveAxis along : kMoveAxes) {
-      if (helped) break;
-      const std::vector<Point> away = pair_moves(w, movable, distance, along);
-      std::vector<std::uint8_t> chosen(movable.size(), 1);
-      for (int attempt = 0; attempt < 3 && !helped; ++attempt) {
-        WrittenTriangles trial = w;
-        trial.points = moved_corners(crust.vertices, w, movable, away, chosen, as_written);
-        std::tie(meet, left) = contacts_after_move(w, trial, meeting, near, clearance);
-        const bool new_contact = std::any_of(meet.begin(), meet.end(), [&](const TriangleIndexPair& p) {
-          return !std::binary_search(meeting.begin(), meeting.end(), p);
-        });
-        if (!new_contact && meet.size() + left.size() < meeting.size() + near.size()) {
-          crust.vertices = trial.points, w = std::move(trial), helped = true;
-          break;
-        }
-        unchoose_contacts(meet, meeting, w, movable, chosen);
-      }
-    }
-    if (!helped) break;
-    near = std::move(left), meeting = std::move(meet);
-  }
-  contacts = {std::move(w), std::move(meeting), std::move(near)};
-}
 
 // CGAL's repair on a part of the crust, as a triangle mesh; false if the
 // mesh could not be built or the repair reached the part's border.
