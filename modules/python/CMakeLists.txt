@@ -31,6 +31,10 @@ endif()
 message(STATUS "powercrust Python module: for ${Python3_EXECUTABLE} (${Python3_VERSION})")
 
 set(POWERCRUST_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/powercrust)
+# No link-time optimisation (pybind11's default when this is undefined):
+# the bindings are thin, and its link ran serially with a warning in every
+# build ("lto-wrapper: using serial compilation of 5 LTRANS jobs").
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 pybind11_add_module(powercrust_python MODULE
   src/module.cpp
   src/options_binding.cpp
