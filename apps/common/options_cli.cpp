@@ -68,11 +68,14 @@ void parse_normals(const std::string& value, Options& o) {
 }
 
 // An option whose value may be left out: alone it means `alone`.
+// CLI11 shows default_str as the default, which here is the value taken
+// alone: `shown` says what holds when the option is not given at all.
 CLI::Option* add_optional_value(CLI::App& cli, const char* name, double& field, const char* alone,
-                                const char* help_before, const char* help_after) {
+                                const std::string& shown, const char* help_before, const char* help_after) {
   return cli.add_option(name, field, std::string(help_before) + alone + help_after)
       ->expected(0, 1)
-      ->default_str(alone);
+      ->default_str(alone)
+      ->option_text(shown);
 }
 
 void add_practical_options(CLI::App& cli, Options& o) {
@@ -86,7 +89,8 @@ void add_practical_options(CLI::App& cli, Options& o) {
              "), and --outliers 4 --smooth 48 unless given; write --noise=L before "
              "positional arguments")
       ->expected(0, 1)
-      ->default_str(kDefaultLambda);
+      ->default_str(kDefaultLambda)
+      ->option_text("auto|0|LAMBDA (default: auto)");
   cli.add_option("--outliers", o.outlier_factor,
                  "Drop samples whose RMS distance to their 24 nearest exceeds F x the average "
                  "spacing (0 = off)")
@@ -98,7 +102,7 @@ void add_practical_options(CLI::App& cli, Options& o) {
                "Sharp corners (§6.2): a sample failing the noise test loses both poles, one "
                "whose poles got one label its second (the test with LAMBDA 0.1 unless "
                "--noise=L is given; no smoothing)");
-  add_optional_value(cli, "--holes", o.hole_factor, kDefaultHoleFactor,
+  add_optional_value(cli, "--holes", o.hole_factor, kDefaultHoleFactor, "[FACTOR] (default: off)",
                      "Leave holes (§7.1) where deeply intersecting inner and outer balls exceed "
                      "FACTOR x the sample spacing (alone: ",
                      ")")
@@ -112,6 +116,7 @@ void add_practical_options(CLI::App& cli, Options& o) {
                "Keep the labels of Fig. 8 as they fall, without letting each pole take the "
                "label its neighbours' evidence votes for (default: settled)");
   add_optional_value(cli, "--handles", o.handle_factor, kDefaultHandleFactor,
+                     std::string("[FACTOR] (default: ") + kDefaultHandleFactor + ")",
                      "Remove handles of the solid whose thinnest cut is below FACTOR x the "
                      "sample spacing (alone: ",
                      "; 0 = off)")

@@ -2,15 +2,19 @@
 // The sides of a sharp edge (edge_sides.h), on a noisy cube whose faces are
 // known: next to an edge, the sharpened normals are the faces' normals and
 // a sample's side leaves out the other face; on a face, away from edges,
-// noise does not split the neighbourhood.
+// noise does not split the neighbourhood. And on a noisy slab a few
+// spacings thick, whose two faces have parallel normals, the smoothing
+// keeps each sample on its own face.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "internal/edge_sides.h"
 #include "internal/nearest_samples.h"
+#include "internal/sample_denoising.h"
 #include "shapes.h"
 #include "sharp_shapes.h"
 
@@ -113,6 +117,52 @@ TEST(EdgeSides, NormalsPartAtAnEdgeAndTheSideLeavesOutTheOtherFace) {
   EXPECT_GT(after, before + 0.2);
   EXPECT_GT(double(left_out) / other_face, 0.9);
   EXPECT_GT(double(kept) / listed, 0.99);
+}
+
+// The faces z = +-thickness/2 of the slab [-1, 1]^2, `count` samples in all,
+// area-uniform, with Gaussian noise of `noise` along every axis.
+std::vector<Point> noisy_slab(std::size_t count, double thickness, double noise, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> along(-1.0, 1.0);
+  std::normal_distribution<double> jitter(0.0, noise);
+  std::vector<Point> samples;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double z = (i % 2 ? 0.5 : -0.5) * thickness;
+    samples.emplace_back(along(rng) + jitter(rng), along(rng) + jitter(rng), z + jitter(rng));
+  }
+  return samples;
+}
+
+// A jet through both faces of a thin part lies between them: fitted there,
+// the smoothing pulls the faces together (Berger et al.'s daratech, whose
+// base is about four spacings thick, smoothed at 48 neighbours: genus 2
+// unsmoothed, 20 with both faces in the fit, 7 with its own face only).
+// Three spacings are too thin: a sample's 24 nearest then reach the other
+// face, and its principal normal lies in the plane.
+TEST(EdgeSides, SmoothingKeepsTheFacesOfAThinPartApart) {
+  const std::size_t count = 16000;
+  const double spacing = std::sqrt(8.0 / count);  // two faces of area 4
+  const double thickness = 4 * spacing;
+  std::vector<Point> samples = noisy_slab(count, thickness, 0.3 * spacing, 5);
+  internal::smooth_samples(samples, kNeighbours, 2, {}, [](double) {});
+  std::size_t inside = 0, crossed = 0, middle = 0;
+  double offset = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Point& p = samples[i];
+    if (std::abs(p.x()) > 0.8 || std::abs(p.y()) > 0.8) continue;  // away from the rim
+    ++inside;
+    const double own = (i % 2 ? 0.5 : -0.5) * thickness;
+    crossed += p.z() * own < 0;
+    middle += std::abs(p.z()) < thickness / 4;
+    offset += std::abs(p.z() - own);
+  }
+  offset /= double(inside);
+  std::printf("  noisy slab 4 spacings thick, 16k, smoothed: mean distance to its own face "
+              "%.3f spacings, %zu of %zu in the middle half, %zu on the other face\n",
+              offset / spacing, middle, inside, crossed);
+  EXPECT_LT(offset, 0.15 * spacing);
+  EXPECT_EQ(middle, 0u);
+  EXPECT_EQ(crossed, 0u);
 }
 
 }  // namespace

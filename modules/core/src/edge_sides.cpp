@@ -20,6 +20,28 @@ const double kSideCos = std::cos(30.0 * M_PI / 180.0);
 // three passes, and their sides leave out 97% of the other face's
 // neighbours; away from the edges the sides keep 99.99% of them.
 const double kBandwidth = 1.0 - kSideCos;
+// The heights of a sheet's samples along the normal fill their range
+// densely (noise, curvature); those of the two faces of a thin part stand
+// apart by its thickness. Split at the widest gap between heights where it
+// exceeds this many times the groups' own spread: a gap in one sheet under
+// Gaussian noise is about its spread at the tails, while the faces of a
+// slab four spacings thick under noise of 0.3 spacings leave a gap of about
+// six times theirs (test_edge_sides.cpp).
+constexpr double kSheetGap = 3.0;
+
+// The standard deviation of the heights [first, cut) and [cut, last) about
+// their own means, pooled.
+double pooled_spread(const std::vector<double>& heights, std::size_t first, std::size_t cut,
+                     std::size_t last) {
+  double squares = 0;
+  for (auto [from, to] : {std::pair{first, cut}, std::pair{cut, last}}) {
+    double mean = 0;
+    for (std::size_t k = from; k < to; ++k) mean += heights[k];
+    mean /= double(to - from);
+    for (std::size_t k = from; k < to; ++k) squares += (heights[k] - mean) * (heights[k] - mean);
+  }
+  return std::sqrt(squares / double(last - first));
+}
 
 }  // namespace
 
@@ -58,6 +80,34 @@ std::vector<Index> same_side(const std::vector<Index>& nearest, const std::vecto
   side.reserve(nearest.size());
   for (Index j : nearest)
     if (std::abs(own.dot(normals[j])) >= kSideCos) side.push_back(j);
+  return side;
+}
+
+std::vector<Index> same_sheet(const std::vector<Point>& samples, std::vector<Index> side,
+                              const Point& normal) {
+  if (side.size() < 2) return side;
+  // Per thread, not per call: this runs for every sample in every round.
+  thread_local std::vector<double> heights, sorted;
+  const Point& own = samples[side[0]];
+  heights.clear();
+  for (Index j : side) heights.push_back((samples[j] - own).dot(normal));
+  sorted = heights;
+  std::sort(sorted.begin(), sorted.end());
+  std::size_t first = 0, last = sorted.size();
+  while (last - first >= 2) {
+    std::size_t cut = first + 1;
+    for (std::size_t k = first + 2; k < last; ++k)
+      if (sorted[k] - sorted[k - 1] > sorted[cut] - sorted[cut - 1]) cut = k;
+    if (sorted[cut] - sorted[cut - 1] <= kSheetGap * pooled_spread(sorted, first, cut, last)) break;
+    if (sorted[cut] <= 0) first = cut;
+    else last = cut;
+  }
+  if (first == 0 && last == sorted.size()) return side;
+  const double low = sorted[first], high = sorted[last - 1];
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < side.size(); ++k)
+    if (heights[k] >= low && heights[k] <= high) side[kept++] = side[k];
+  side.resize(kept);
   return side;
 }
 

@@ -62,7 +62,8 @@ void edge_normals(const std::vector<Point>& samples, const std::vector<std::vect
   }
 }
 
-// Sample i moved onto the jet fitted to its side of an edge (edge_sides.h).
+// Sample i moved onto the jet fitted to its side of an edge and its face
+// of a thin part (edge_sides.h).
 // With too few on its side to fit (fewer than 7: no neighbour's normal
 // agrees with its own), it lies next to an edge with a normal between the
 // faces, where it stays, or it is an outlier the removal left, which the
@@ -75,7 +76,8 @@ void edge_normals(const std::vector<Point>& samples, const std::vector<std::vect
 Point smoothed(const std::vector<Point>& samples, const std::vector<Index>& nearest,
                const std::vector<Point>& normals) {
   const Point& p = samples[nearest[0]];
-  const std::vector<Index> side = same_side(nearest, normals);
+  const std::vector<Index> side =
+      same_sheet(samples, same_side(nearest, normals), normals[nearest[0]]);
   if (side.size() >= 7) return project(fit_quadric(samples, side), p);
   const LocalQuadric all = fit_quadric(samples, nearest);
   const Point onto = project(all, p);

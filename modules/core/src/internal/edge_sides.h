@@ -9,7 +9,8 @@
 // its neighbours' normals weighted by how close they already are, as in
 // the bilateral normal step of Huang et al., "Edge-aware point set
 // resampling", 2013), so that across an edge they part into the faces'
-// normals instead of turning gradually.
+// normals instead of turning gradually. The two faces of a thin part have
+// parallel normals; they are told apart by height along the normal.
 #include <vector>
 
 #include "powercrust/result.h"
@@ -32,5 +33,13 @@ constexpr int kSharpeningPasses = 3;
 // The entries j of `nearest` (of sample i, listed first) whose normal is
 // within the sharp-edge angle of i's, either way round.
 std::vector<Index> same_side(const std::vector<Index>& nearest, const std::vector<Point>& normals);
+
+// The entries of `side` (sample i first) on i's own sheet: where their
+// heights along i's normal part into groups by a gap wide against the
+// groups' spread, the group holding i, split again while it parts (the two
+// faces of a part a few spacings thick have parallel normals, so same_side
+// keeps both). The entries keep their order, so i stays first.
+std::vector<Index> same_sheet(const std::vector<Point>& samples, std::vector<Index> side,
+                              const Point& normal);
 
 }  // namespace powercrust::internal
