@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "options_cli.h"
 
+#include <cmath>
 #include <exception>
 #include <string>
 
@@ -40,6 +41,31 @@ void add_basic_options(CLI::App& cli, Options& o) {
   cli.add_option("--threads", o.threads, "Worker threads for the noise handling and the poles (0 = all cores; the triangulations run on one)")->capture_default_str();
 }
 
+// An option whose value may be left out swallows a file name after it.
+std::string placement_hint(const std::string& name) {
+  return " (write " + name + "=VALUE, or put " + name + " after the input file)";
+}
+
+// A factor of an option whose value may be left out: a number, > 0 or >= 0.
+CLI::Validator factor_check(const std::string& name, bool zero_allowed) {
+  return CLI::Validator(
+      [name, zero_allowed](std::string& value) -> std::string {
+        double factor = 0;
+        std::size_t used = 0;
+        try {
+          factor = std::stod(value, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != value.size()) return "'" + value + "' is not a number" + placement_hint(name);
+        if (!std::isfinite(factor)) return "'" + value + "' is not finite";
+        if (zero_allowed ? factor < 0 : factor <= 0)
+          return "'" + value + "' must be " + (zero_allowed ? "0 or more" : "more than 0");
+        return std::string();
+      },
+      zero_allowed ? "NONNEGATIVE" : "POSITIVE");
+}
+
 // --noise VALUE: "auto", or a lambda in [0, 0.99].
 void parse_noise(const std::string& value, Options& o) {
   if (value == "auto") {
@@ -54,7 +80,8 @@ void parse_noise(const std::string& value, Options& o) {
     used = 0;
   }
   if (used != value.size() || !(lambda >= 0.0 && lambda <= 0.99))
-    throw CLI::ValidationError("--noise", "'" + value + "' is not auto or a number in [0, 0.99]");
+    throw CLI::ValidationError("--noise", "'" + value + "' is not auto or a number in [0, 0.99]" +
+                                              placement_hint("--noise"));
   o.noise_auto = false;
   o.noise_lambda = lambda;
 }
@@ -106,7 +133,7 @@ void add_practical_options(CLI::App& cli, Options& o) {
                      "Leave holes (§7.1) where deeply intersecting inner and outer balls exceed "
                      "FACTOR x the sample spacing (alone: ",
                      ")")
-      ->check(CLI::PositiveNumber);
+      ->check(factor_check("--holes", false));
   cli.add_option_function<std::string>(
          "--normals", [&o](const std::string& value) { parse_normals(value, o); },
          "The input's oriented normals as labeling evidence: auto (used when they agree with "
@@ -120,7 +147,7 @@ void add_practical_options(CLI::App& cli, Options& o) {
                      "Remove handles of the solid whose thinnest cut is below FACTOR x the "
                      "sample spacing (alone: ",
                      "; 0 = off)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(factor_check("--handles", true));
   cli.add_option("--min-component", o.min_component_volume,
                  "Remove pieces of the solid whose volume is below F x the largest piece's "
                  "(0 = keep every piece)")

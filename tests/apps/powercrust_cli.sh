@@ -47,6 +47,14 @@ expect_failure unknown-option "$work/sphere.xyz" -o "$work/out/a.ply" --frobnica
 expect_failure unknown-extension "$work/sphere.xyz" -o "$work/out/a.xyzw"
 expect_failure too-few-smoothing-neighbours "$work/sphere.xyz" -o "$work/out/a.ply" --smooth 3
 expect_failure bad-noise-value "$work/sphere.xyz" -o "$work/out/a.ply" --noise=loud
+expect_failure negative-hole-factor "$work/sphere.xyz" -o "$work/out/a.ply" --holes=-1
+# An option whose value may be left out, before the input file, takes it
+# as its value: the error says so and how to write it.
+for option in --holes --handles --noise; do
+  expect_failure "$option-before-the-input" "$option" "$work/sphere.xyz" -o "$work/out/a.ply"
+  grep -q -- "write $option=VALUE, or put $option after the input file" "$work/stderr" ||
+    { echo "FAIL $option before the input: no hint"; failures=$((failures + 1)); }
+done
 expect_failure negative-outlier-factor "$work/sphere.xyz" -o "$work/out/a.ply" --outliers -1
 expect_failure missing-output-dir "$work/sphere.xyz" -o "$work/out/no/such/dir/a.ply"
 expect_failure bad-normals-value "$work/sphere.xyz" -o "$work/out/a.ply" --normals sometimes
