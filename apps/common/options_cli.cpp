@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <exception>
+#include <optional>
 #include <string>
 
 #include "powercrust/error.h"
@@ -46,20 +47,27 @@ std::string placement_hint(const std::string& name) {
   return " (write " + name + "=VALUE, or put " + name + " after the input file)";
 }
 
+// The whole of `text` as a number, or nothing.
+std::optional<double> whole_number(const std::string& text) {
+  std::size_t used = 0;
+  double number = 0;
+  try {
+    number = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used != text.size()) return std::nullopt;
+  return number;
+}
+
 // A factor of an option whose value may be left out: a number, > 0 or >= 0.
 CLI::Validator factor_check(const std::string& name, bool zero_allowed) {
   return CLI::Validator(
       [name, zero_allowed](std::string& value) -> std::string {
-        double factor = 0;
-        std::size_t used = 0;
-        try {
-          factor = std::stod(value, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != value.size()) return "'" + value + "' is not a number" + placement_hint(name);
-        if (!std::isfinite(factor)) return "'" + value + "' is not finite";
-        if (zero_allowed ? factor < 0 : factor <= 0)
+        const std::optional<double> factor = whole_number(value);
+        if (!factor) return "'" + value + "' is not a number" + placement_hint(name);
+        if (!std::isfinite(*factor)) return "'" + value + "' is not finite";
+        if (zero_allowed ? *factor < 0 : *factor <= 0)
           return "'" + value + "' must be " + (zero_allowed ? "0 or more" : "more than 0");
         return std::string();
       },
@@ -72,18 +80,12 @@ void parse_noise(const std::string& value, Options& o) {
     o.noise_auto = true;
     return;
   }
-  double lambda = 0;
-  std::size_t used = 0;
-  try {
-    lambda = std::stod(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != value.size() || !(lambda >= 0.0 && lambda <= 0.99))
+  const std::optional<double> lambda = whole_number(value);
+  if (!lambda || !(*lambda >= 0.0 && *lambda <= 0.99))
     throw CLI::ValidationError("--noise", "'" + value + "' is not auto or a number in [0, 0.99]" +
                                               placement_hint("--noise"));
   o.noise_auto = false;
-  o.noise_lambda = lambda;
+  o.noise_lambda = *lambda;
 }
 
 void parse_normals(const std::string& value, Options& o) {
