@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "allocator_tuning.h"
 #include "app_main.h"
 
 #include "crust_decimation.h"
@@ -63,6 +64,7 @@ int run(const Arguments& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  powercrust::app::tune_memory_allocator(argv);
   CLI::App cli{"decimate_crust: quadric decimation of a power crust (OpenMesh), "
                "keeping its face properties"};
   Arguments arguments;

@@ -3,11 +3,13 @@
 // its medial axis out.
 #include <chrono>
 #include <cstdio>
+#include <future>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "allocator_tuning.h"
 #include "app_main.h"
 #include "input_options.h"
 #include "interrupt.h"
@@ -100,13 +102,19 @@ int run(const Arguments& a) {
       });
 
   const Clock::time_point writing = Clock::now();
+  // The topology check only reads the result: with a second thread it runs
+  // while the meshes are built and written (300k ellipsoid: 0.11 s).
+  auto checking = std::async(
+      result.options_used.threads == 1 ? std::launch::deferred : std::launch::async, [&] {
+        return powercrust::check_surface(result.crust.faces, result.crust.vertices.size());
+      });
   pm::BuildReport report;
   const pm::PolyMesh solid = pm::crust_mesh(result, &report);
   pm::write_mesh(solid, a.output);
   if (!a.medial_axis.empty()) pm::write_mesh(pm::medial_axis_mesh(result), a.medial_axis);
   write_pictures(a, result, solid);
 
-  const auto topology = powercrust::check_surface(result.crust.faces, result.crust.vertices.size());
+  const powercrust::SurfaceTopology topology = checking.get();
   if (!a.json.empty()) {
     powercrust::app::RunJsonInput run{a.input, cloud.points.size() + cloud.skipped_nonfinite,
                                       cloud.skipped_nonfinite, outputs_of(a), 0, 0};
@@ -121,6 +129,7 @@ int run(const Arguments& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  powercrust::app::tune_memory_allocator(argv);
   CLI::App cli{"powercrust: a watertight solid and its medial axis from surface samples "
                "(Amenta, Choi, Kolluri 2001)"};
   Arguments arguments;

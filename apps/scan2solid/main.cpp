@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "allocator_tuning.h"
 #include "app_main.h"
 #include "cli.h"
 #include "crust_step.h"
@@ -128,6 +129,7 @@ int run(Arguments& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  powercrust::app::tune_memory_allocator(argv);
   CLI::App cli{
       "scan2solid: range scans (a Stanford .conf, or aligned point files) to one "
       "watertight solid by the power crust"};

@@ -79,6 +79,31 @@ TEST(TriangleIntersections, LongSliversAcrossAFineGridAreFound) {
   EXPECT_EQ(proper_pairs(pairs), reference.pairs);
 }
 
+TEST(TriangleIntersections, ASoupOfManySizesGivesThePairsCgalFinds) {
+  // Loose triangles from 0.005 to 0.2 across, some of them needles along x:
+  // a cell's residents differ in width, and each box meets only a window of
+  // its neighbours' residents sorted by low x.
+  for (unsigned seed : {21u, 22u}) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0, 1), size(-2.3, -0.7), offset(-1, 1);
+    TriangleMesh mesh;
+    for (int k = 0; k < 1500; ++k) {
+      const Point center(u(rng), u(rng), u(rng));
+      const double s = std::pow(10.0, size(rng));
+      const Point stretch(k % 7 == 0 ? 8.0 : 1.0, 1.0, 1.0);
+      const Index v = Index(mesh.vertices.size());
+      for (int c = 0; c < 3; ++c)
+        mesh.vertices.push_back(center + s * Point(offset(rng), offset(rng), offset(rng)).cwiseProduct(stretch));
+      mesh.triangles.push_back({v, v + 1, v + 2});
+    }
+    const auto pairs = find_triangle_intersections(mesh.vertices, mesh.triangles);
+    const SelfIntersectionCount reference = self_intersections(mesh);
+    ASSERT_EQ(reference.not_added, 0u);
+    EXPECT_GT(reference.pairs, 200u);
+    EXPECT_EQ(proper_pairs(pairs), reference.pairs) << "seed " << seed;
+  }
+}
+
 TEST(TriangleIntersections, ExactTouchIsFoundAndAHairAwayIsNot) {
   TriangleMesh mesh;
   mesh.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.25, 0.25, 0}, {0.25, 0.25, 1}, {1, 1, 1}};

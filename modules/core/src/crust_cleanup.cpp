@@ -5,6 +5,7 @@
 #include <unordered_set>
 
 #include "internal/crust_cleanup.h"
+#include "internal/parallel_blocks.h"
 #include "internal/progress_ticker.h"
 #include "internal/union_find.h"
 
@@ -18,10 +19,26 @@ struct FanAnalysis {
   std::vector<std::uint8_t> singular;  // per vertex: on a >2-face edge, or several fans
 };
 
+struct Side {
+  Index lo, hi, at_lo, at_hi;  // undirected edge and the face's corners at its ends
+};
+
+// By (lo, hi): a counting sort by lo, then each vertex's few sides by hi
+// (one std::sort of all sides took 0.3 s of a 95k-sample scan's run).
+void sort_by_edge(std::vector<Side>& sides, std::size_t vertex_count) {
+  std::vector<std::size_t> start(vertex_count + 1, 0);
+  for (const Side& side : sides) ++start[side.lo + 1];
+  for (std::size_t v = 0; v < vertex_count; ++v) start[v + 1] += start[v];
+  std::vector<Side> sorted(sides.size());
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+  for (const Side& side : sides) sorted[fill[side.lo]++] = side;
+  for (std::size_t v = 0; v < vertex_count; ++v)
+    std::sort(sorted.begin() + std::ptrdiff_t(start[v]), sorted.begin() + std::ptrdiff_t(start[v + 1]),
+              [](const Side& a, const Side& b) { return a.hi < b.hi; });
+  sides.swap(sorted);
+}
+
 FanAnalysis analyze_fans(const Polygons& faces, std::size_t vertex_count) {
-  struct Side {
-    Index lo, hi, at_lo, at_hi;  // undirected edge and the face's corners at its ends
-  };
   std::vector<Side> sides;
   sides.reserve(faces.indices.size());
   for (std::size_t f = 0; f < faces.size(); ++f) {
@@ -32,9 +49,7 @@ FanAnalysis analyze_fans(const Polygons& faces, std::size_t vertex_count) {
       sides.push_back({std::min(u, v), std::max(u, v), u < v ? cu : cv, u < v ? cv : cu});
     }
   }
-  std::sort(sides.begin(), sides.end(), [](const Side& a, const Side& b) {
-    return a.lo != b.lo ? a.lo < b.lo : a.hi < b.hi;
-  });
+  sort_by_edge(sides, vertex_count);
   FanAnalysis fa{UnionFind(faces.indices.size()), std::vector<std::uint8_t>(vertex_count, 0)};
   for (std::size_t i = 0; i < sides.size();) {
     std::size_t j = i + 1;
@@ -234,10 +249,9 @@ std::vector<std::uint8_t> vertices_near_others(const std::vector<Point>& vertice
     }
     return false;
   };
-  for (const auto& [cell, v] : sorted) {
-    ticker.step();
-    near[v] = has_near(cell, v);
-  }
+  parallel_blocks(sorted.size(), ticker, [&](std::size_t i) {
+    near[sorted[i].second] = has_near(sorted[i].first, sorted[i].second);
+  });
   return near;
 }
 

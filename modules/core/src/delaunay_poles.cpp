@@ -141,7 +141,11 @@ VoronoiVertices voronoi_vertices(const Delaunay& dt, const ProgressCallback& pro
   return vv;
 }
 
-// A Voronoi vertex chosen by several samples becomes one pole.
+// A Voronoi vertex chosen by several samples becomes one pole. The poles
+// are numbered in the samples' spatial order, so that the pole thinning's
+// reads of a ball's neighbours stay in nearby memory (300k ellipsoid: the
+// poles step 0.84 -> 0.75 s; numbered in input order, a shuffled cloud's
+// poles lie all over).
 PoleSet gather_poles(const std::vector<Point>& samples, const SpatialSamples& spatial,
                      const VoronoiVertices& vv,
                      const std::vector<std::array<std::int32_t, 2>>& pole_cells,
@@ -150,7 +154,7 @@ PoleSet gather_poles(const std::vector<Point>& samples, const SpatialSamples& sp
   PoleSet poles;
   std::vector<std::int32_t> pole_of_cell(vv.centers.size(), kNoPole);
   poles.sample_poles.assign(samples.size(), {kNoPole, kNoPole});
-  for (std::size_t s = 0; s < samples.size(); ++s) {
+  for (const std::int32_t s : spatial.sample_of_rank) {
     ticker.step();
     for (int k = 0; k < 2; ++k) {
       const std::int32_t cell = pole_cells[s][k];

@@ -128,13 +128,21 @@ struct LevelPlan {
 };
 
 // Each triangle is a resident of the cell of its box's low corner on its
-// level, and a visitor of that cell on each coarser level in use.
+// level, and a visitor of that cell on each coarser level in use. Within a
+// cell, residents and visitors each by their box's low x (rounded down to
+// float, as the broad phase's boxes are), so that a box meets only a window
+// of another cell's residents (a third of the box tests on a 300k
+// ellipsoid's crust, where every pair of a cell and its neighbours was
+// tested).
 struct Entry {
   std::uint64_t key;
   std::uint32_t visitor;
   std::uint32_t triangle;
+  float low_x;
   bool operator<(const Entry& o) const {
-    return key != o.key ? key < o.key : visitor != o.visitor ? visitor < o.visitor : triangle < o.triangle;
+    if (key != o.key) return key < o.key;
+    if (visitor != o.visitor) return visitor < o.visitor;
+    return low_x != o.low_x ? low_x < o.low_x : triangle < o.triangle;
   }
 };
 
@@ -143,6 +151,7 @@ struct Cell {
   int level;
   std::array<std::int64_t, 3> coordinates;
   std::uint32_t begin, visitors, end;  // residents [begin, visitors), then visitors
+  float widest_x;                      // the largest x extent of its residents' boxes
 };
 
 // The occupied cells by key: an open-addressing table, as the neighbour
@@ -177,16 +186,17 @@ class CellTable {
   std::size_t mask_ = 0;
 };
 
-std::vector<Entry> grid_entries(const Grid& grid, const std::vector<Box>& boxes,
-                                const std::vector<std::uint32_t>& live, const std::vector<int>& level,
-                                const LevelPlan& plan) {
+std::vector<Entry> grid_entries(const Grid& grid, const std::vector<FloatBox>& boxes,
+                                const std::vector<Box>& exact_boxes, const std::vector<std::uint32_t>& live,
+                                const std::vector<int>& level, const LevelPlan& plan) {
   std::vector<Entry> entries;
   entries.reserve(live.size() * 5 / 4);
   for (std::uint32_t t : live) {
-    entries.push_back({Grid::key(level[t], grid.cell(boxes[t].lo, level[t])), 0, t});
+    const float low_x = boxes[t].lo[0];
+    entries.push_back({Grid::key(level[t], grid.cell(exact_boxes[t].lo, level[t])), 0, t, low_x});
     for (int coarser = level[t] + 1; coarser < kLevels; ++coarser)
       if (plan.visit[level[t]][coarser])
-        entries.push_back({Grid::key(coarser, grid.cell(boxes[t].lo, coarser)), 1, t});
+        entries.push_back({Grid::key(coarser, grid.cell(exact_boxes[t].lo, coarser)), 1, t, low_x});
   }
 #ifdef CGAL_LINKED_WITH_TBB
   tbb::parallel_sort(entries.begin(), entries.end());
@@ -197,15 +207,21 @@ std::vector<Entry> grid_entries(const Grid& grid, const std::vector<Box>& boxes,
 }
 
 std::vector<Cell> grid_cells(const Grid& grid, const std::vector<Entry>& entries,
-                             const std::vector<Box>& boxes) {
+                             const std::vector<Box>& boxes, const std::vector<FloatBox>& float_boxes) {
   std::vector<Cell> cells;
   for (std::uint32_t i = 0; i < entries.size(); ++i) {
     if (i == 0 || entries[i].key != entries[i - 1].key) {
       if (!cells.empty()) cells.back().end = i;
       const int level = Grid::level_of_key(entries[i].key);
-      cells.push_back({entries[i].key, level, grid.cell(boxes[entries[i].triangle].lo, level), i, i, i});
+      cells.push_back({entries[i].key, level, grid.cell(boxes[entries[i].triangle].lo, level), i, i, i, 0.0f});
     }
-    if (!entries[i].visitor) cells.back().visitors = i + 1;
+    if (!entries[i].visitor) {
+      const FloatBox& b = float_boxes[entries[i].triangle];
+      cells.back().visitors = i + 1;
+      // Rounded up: the window may only grow.
+      const float extent = std::nextafter(float(double(b.hi[0]) - double(b.lo[0])), INFINITY);
+      cells.back().widest_x = std::max(cells.back().widest_x, extent);
+    }
   }
   if (!cells.empty()) cells.back().end = std::uint32_t(entries.size());
   return cells;
@@ -321,13 +337,29 @@ class ExactTest {
   const std::vector<std::array<Index, 3>>& triangles_;
 };
 
+// The residents of `cell` whose boxes may meet `box` along x: those with a
+// low x from box.lo - the cell's widest extent up to box.hi (that bound
+// rounded down, so no box that meets is missed).
+template <class Test>
+void test_window(const FloatBox& box, std::uint32_t triangle, const Cell& cell,
+                 const std::vector<Entry>& entries, Test&& test) {
+  const float low = std::nextafter(float(double(box.lo[0]) - double(cell.widest_x)), -INFINITY);
+  const auto first = std::partition_point(entries.begin() + cell.begin, entries.begin() + cell.visitors,
+                                          [&](const Entry& e) { return e.low_x < low; });
+  for (std::uint32_t j = std::uint32_t(first - entries.begin()); j < cell.visitors; ++j) {
+    if (entries[j].low_x > box.hi[0]) break;
+    test(box, triangle, j);
+  }
+}
+
 // The cell's pairs: among its residents, its residents with those of the
 // 13 neighbours after it, its visitors with the residents of all 27.
 template <class Test>
 void test_cell(const Cell& cell, const CellTable& table, const std::vector<Entry>& entries,
                const std::vector<FloatBox>& boxes, Test&& test) {
   for (std::uint32_t i = cell.begin; i < cell.visitors; ++i)
-    for (std::uint32_t j = i + 1; j < cell.visitors; ++j) test(boxes[i], entries[i].triangle, j);
+    for (std::uint32_t j = i + 1; j < cell.visitors && entries[j].low_x <= boxes[i].hi[0]; ++j)
+      test(boxes[i], entries[i].triangle, j);
   for (int dx = -1; dx <= 1; ++dx)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dz = -1; dz <= 1; ++dz) {
@@ -339,8 +371,7 @@ void test_cell(const Cell& cell, const CellTable& table, const std::vector<Entry
         const Cell* other = table.find(Grid::key(cell.level, c));
         if (!other) continue;
         for (std::uint32_t i = forward ? cell.begin : cell.visitors; i < cell.end; ++i)
-          for (std::uint32_t j = other->begin; j < other->visitors; ++j)
-            test(boxes[i], entries[i].triangle, j);
+          test_window(boxes[i], entries[i].triangle, *other, entries, test);
       }
 }
 
@@ -348,7 +379,8 @@ void test_cell(const Cell& cell, const CellTable& table, const std::vector<Entry
 // down on: the cells from one below its box's low corner to its high one.
 template <class Test>
 void test_from_above(const FloatBox& box, std::uint32_t u, const Box& box_of_u, int m, const Grid& grid,
-                     const LevelPlan& plan, const CellTable& table, Test&& test) {
+                     const LevelPlan& plan, const CellTable& table, const std::vector<Entry>& entries,
+                     Test&& test) {
   for (int k = 0; k < m; ++k) {
     if (!plan.looks_down(m, k)) continue;
     const CellCoordinates lo = grid.cell(box_of_u.lo, k), hi = grid.cell(box_of_u.hi, k);
@@ -356,7 +388,7 @@ void test_from_above(const FloatBox& box, std::uint32_t u, const Box& box_of_u, 
       for (std::int64_t y = std::max<std::int64_t>(lo[1] - 1, 0); y <= hi[1]; ++y)
         for (std::int64_t z = std::max<std::int64_t>(lo[2] - 1, 0); z <= hi[2]; ++z)
           if (const Cell* cell = table.find(Grid::key(k, {x, y, z})))
-            for (std::uint32_t j = cell->begin; j < cell->visitors; ++j) test(box, u, j);
+            test_window(box, u, *cell, entries, test);
   }
 }
 
@@ -518,12 +550,15 @@ std::vector<TriangleIndexPair> find_triangle_intersections(
   std::vector<int> level(triangles.size(), 0), live_levels;
   for (std::uint32_t t : live) live_levels.push_back(level[t] = grid.level_of(boxes[t]));
   const LevelPlan plan(live_levels);
-  const std::vector<Entry> entries = grid_entries(grid, boxes, live, level, plan);
-  const std::vector<Cell> cells = grid_cells(grid, entries, boxes);
+  std::vector<FloatBox> float_boxes;
+  float_boxes.reserve(boxes.size());
+  for (std::uint32_t t = 0; t < boxes.size(); ++t) float_boxes.emplace_back(boxes[t], in_focus(t));
+  const std::vector<Entry> entries = grid_entries(grid, float_boxes, boxes, live, level, plan);
+  const std::vector<Cell> cells = grid_cells(grid, entries, boxes, float_boxes);
   const CellTable table(cells);
   std::vector<FloatBox> entry_boxes;
   entry_boxes.reserve(entries.size());
-  for (const Entry& e : entries) entry_boxes.emplace_back(boxes[e.triangle], in_focus(e.triangle));
+  for (const Entry& e : entries) entry_boxes.push_back(float_boxes[e.triangle]);
   std::mutex found;
   // Triangle s (with its box) against the triangle of entry j.
   const auto test = [&](const FloatBox& box, std::uint32_t s, std::uint32_t j) {
@@ -539,7 +574,7 @@ std::vector<TriangleIndexPair> find_triangle_intersections(
   const std::vector<std::uint32_t> coarse = coarse_triangles(live, level, plan);
   parallel_range(0, coarse.size(), [&](std::size_t i) {
     const std::uint32_t u = coarse[i];
-    test_from_above(FloatBox(boxes[u], in_focus(u)), u, boxes[u], level[u], grid, plan, table, test);
+    test_from_above(float_boxes[u], u, boxes[u], level[u], grid, plan, table, entries, test);
   });
   std::sort(pairs.begin(), pairs.end());
   if (near) std::sort(near->begin(), near->end());

@@ -56,7 +56,8 @@ struct FaceProperties {
 };
 
 // thickness and lfs: distances to the nearest inner pole and to the
-// nearest labeled pole, for every vertex (duplicates included).
+// nearest labeled pole, for every vertex (duplicates included), on the
+// threads the reconstruction had.
 void add_vertex_distances(PolyMesh& m, const Result& r) {
   std::vector<Point> inner, labeled;
   for (const Pole& p : r.poles) {
@@ -64,13 +65,17 @@ void add_vertex_distances(PolyMesh& m, const Result& r) {
     labeled.push_back(p.center);
     if (p.label == PoleLabel::Inner) inner.push_back(p.center);
   }
-  const internal::NearestPoint nearest_inner(inner), nearest_any(labeled);
+  std::vector<Point> corners;
+  corners.reserve(m.n_vertices());
+  for (const OpenMesh::VertexHandle v : m.vertices()) corners.push_back(internal::to_point(m.point(v)));
+  const unsigned threads = r.options_used.threads;
+  const std::vector<double> to_inner = internal::NearestPoint(inner).distances(corners, threads);
+  const std::vector<double> to_any = internal::NearestPoint(labeled).distances(corners, threads);
   const auto thickness = add_persistent<OpenMesh::VPropHandleT<double>>(m, property::thickness);
   const auto lfs = add_persistent<OpenMesh::VPropHandleT<double>>(m, property::lfs);
   for (const OpenMesh::VertexHandle v : m.vertices()) {
-    const Point p = internal::to_point(m.point(v));
-    m.property(thickness, v) = nearest_inner.distance(p);
-    m.property(lfs, v) = nearest_any.distance(p);
+    m.property(thickness, v) = to_inner[v.idx()];
+    m.property(lfs, v) = to_any[v.idx()];
   }
 }
 

@@ -7,26 +7,42 @@
 namespace powercrust::mesh::internal {
 namespace {
 
-std::uint64_t edge_key(Index a, Index b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 32) | b;
+// Per vertex, the faces using it, in ascending order (CSR).
+struct VertexFaces {
+  std::vector<std::uint32_t> offsets, faces;
+
+  explicit VertexFaces(const Polygons& polygons) {
+    std::uint32_t vertices = 0;
+    for (Index v : polygons.indices) vertices = std::max(vertices, v + 1);
+    offsets.assign(vertices + 1, 0);
+    for (Index v : polygons.indices) ++offsets[v + 1];
+    for (std::uint32_t v = 0; v < vertices; ++v) offsets[v + 1] += offsets[v];
+    faces.resize(polygons.indices.size());
+    std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::size_t f = 0; f < polygons.size(); ++f)
+      for (const Index* c = polygons.begin(f); c != polygons.end(f); ++c)
+        faces[fill[*c]++] = static_cast<std::uint32_t>(f);
+  }
+};
+
+bool has_edge(const Polygons& polygons, std::size_t f, Index a, Index b) {
+  const Index* c = polygons.begin(f);
+  const std::uint32_t n = polygons.degree(f);
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const Index u = c[k], v = c[(k + 1) % n];
+    if ((u == a && v == b) || (u == b && v == a)) return true;
+  }
+  return false;
 }
 
 }  // namespace
 
 std::vector<std::size_t> breadth_first_order(const Polygons& faces) {
-  // (edge, face) pairs sorted by edge: the faces sharing an edge are adjacent.
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> edges;
-  edges.reserve(faces.indices.size());
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    const Index* c = faces.begin(f);
-    const std::uint32_t n = faces.degree(f);
-    for (std::uint32_t k = 0; k < n; ++k) {
-      edges.emplace_back(edge_key(c[k], c[(k + 1) % n]), static_cast<std::uint32_t>(f));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-
+  // The faces across an edge (a, b) are those of a's faces that have the
+  // edge: a vertex has a handful of faces, so this stays local in memory
+  // (a sort of all edges and a binary search per edge took 0.12 s for 142k
+  // crust polygons, this 0.02 s). Ascending face order, as that sort gave.
+  const VertexFaces around(faces);
   std::vector<char> queued(faces.size(), 0);
   std::vector<std::size_t> order;  // doubles as the queue
   order.reserve(faces.size());
@@ -39,12 +55,12 @@ std::vector<std::size_t> breadth_first_order(const Polygons& faces) {
       const Index* c = faces.begin(f);
       const std::uint32_t n = faces.degree(f);
       for (std::uint32_t k = 0; k < n; ++k) {
-        const std::uint64_t key = edge_key(c[k], c[(k + 1) % n]);
-        auto it = std::lower_bound(edges.begin(), edges.end(), std::make_pair(key, std::uint32_t{0}));
-        for (; it != edges.end() && it->first == key; ++it) {
-          if (queued[it->second]) continue;
-          queued[it->second] = 1;
-          order.push_back(it->second);
+        const Index a = c[k], b = c[(k + 1) % n];
+        for (std::uint32_t i = around.offsets[a]; i < around.offsets[a + 1]; ++i) {
+          const std::uint32_t g = around.faces[i];
+          if (queued[g] || !has_edge(faces, g, a, b)) continue;
+          queued[g] = 1;
+          order.push_back(g);
         }
       }
     }

@@ -8,6 +8,12 @@
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Simple_cartesian.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#endif
+
 namespace powercrust::mesh::internal {
 namespace {
 
@@ -32,6 +38,26 @@ double NearestPoint::distance(const Point& q) const {
   const Search search(tree_->tree, Kernel::Point_3(q.x(), q.y(), q.z()), 1);
   // The search reports the squared ("transformed") distance.
   return std::sqrt(search.begin()->second);
+}
+
+std::vector<double> NearestPoint::distances(const std::vector<Point>& queries,
+                                            unsigned threads) const {
+  std::vector<double> out(queries.size());
+#ifdef CGAL_LINKED_WITH_TBB
+  // Queries only read the tree (built in the constructor).
+  tbb::task_arena arena(threads > 0 ? static_cast<int>(threads) : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, queries.size(), 4096),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t i = r.begin(); i != r.end(); ++i)
+                          out[i] = distance(queries[i]);
+                      });
+  });
+#else
+  (void)threads;
+  for (std::size_t i = 0; i < queries.size(); ++i) out[i] = distance(queries[i]);
+#endif
+  return out;
 }
 
 }  // namespace powercrust::mesh::internal

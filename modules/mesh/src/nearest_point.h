@@ -18,6 +18,9 @@ class NearestPoint {
 
   // Euclidean distance to the nearest point; NaN if the set is empty.
   double distance(const Point& query) const;
+  // distance() of every query, on `threads` worker threads (0: all); the
+  // same values for any number.
+  std::vector<double> distances(const std::vector<Point>& queries, unsigned threads) const;
 
  private:
   struct Tree;
