@@ -62,9 +62,13 @@ TEST(Cancellation, EveryPhaseStartsAtZeroAndEndsAtOne) {
 
 // Frequent enough to stop a 1M-point run within 0.5 s: the triangulations
 // report every 4096 insertions, the loops over cells every 65536 steps.
+// (On one thread: with two, the Delaunay triangulation starts during the
+// noise estimate, and the run passes on its reports while it waits.)
 TEST(Cancellation, LongPhasesReportFromInside) {
   std::map<Phase, int> inner;
-  for (const Report& r : record(with_refinement()))
+  Options o = with_refinement();
+  o.threads = 1;
+  for (const Report& r : record(o))
     inner[r.phase] += r.fraction > 0.0 && r.fraction < 1.0;
   EXPECT_GE(inner[Phase::Delaunay], int(sphere().size() / 4096));
   EXPECT_GE(inner[Phase::Poles], 8);
@@ -95,6 +99,31 @@ TEST(Cancellation, ThrowingCancelledStopsEveryPhaseAndTheNextRunIsTheSame) {
   const Result again = reconstruct(sphere(), o, [](Phase, double) {});
   EXPECT_EQ(again.crust.vertices, reference.crust.vertices);
   EXPECT_EQ(again.crust.faces.indices, reference.crust.faces.indices);
+}
+
+// With two threads the Delaunay triangulation starts while the noise
+// estimate runs: a cancel then, or while the run waits for it, stops it too.
+TEST(Cancellation, TheEarlyTriangulationStopsWithTheRun) {
+  Options o;
+  o.threads = 2;
+  const Result reference = reconstruct(sphere(), o);
+  for (Phase stop : {Phase::Preparing, Phase::Delaunay}) {
+    SCOPED_TRACE(phase_name(stop));
+    bool after_stop = false;
+    EXPECT_THROW(reconstruct(sphere(), o,
+                             [&](Phase p, double f) {
+                               EXPECT_FALSE(after_stop) << "a report after the cancel";
+                               if (p == stop && f > 0.0) {
+                                 after_stop = true;
+                                 throw Cancelled();
+                               }
+                             }),
+                 Cancelled);
+  }
+  o.threads = 1;
+  const Result sequential = reconstruct(sphere(), o);
+  EXPECT_EQ(sequential.crust.vertices, reference.crust.vertices);
+  EXPECT_EQ(sequential.crust.faces.indices, reference.crust.faces.indices);
 }
 
 TEST(Cancellation, CancelledIsAnError) {

@@ -2,7 +2,11 @@
 // Steps 1 and 2 of §5: the Delaunay triangulation of the samples plus eight
 // box corners (§3.2), and the two poles of every sample (§5.1).
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <future>
+#include <system_error>
 #include <limits>
 #include <utility>
 
@@ -74,9 +78,9 @@ Sites make_sites(const std::vector<Point>& samples, const Eigen::AlignedBox3d& b
 // progress is reported (and a cancel can stop it) between insertions; the
 // insertion order, and so the triangulation, stays exactly CGAL's. A
 // sample's vertex gets its rank in that order as info.
-Delaunay triangulate(const std::vector<Point>& samples, const Eigen::AlignedBox3d& bounds,
-                     double box_scale, const ProgressCallback& progress,
-                     SpatialSamples& spatial) {
+void triangulate(const std::vector<Point>& samples, const Eigen::AlignedBox3d& bounds,
+                 double box_scale, const ProgressCallback& progress, SpatialSamples& spatial,
+                 Delaunay& dt) {
   const Sites sites = make_sites(samples, bounds, box_scale);
   report(progress, Phase::Delaunay, 0.01);
   std::vector<std::size_t> order(sites.points.size());
@@ -91,7 +95,6 @@ Delaunay triangulate(const std::vector<Point>& samples, const Eigen::AlignedBox3
   spatial.positions.clear();
   spatial.positions.reserve(samples.size());
 
-  Delaunay dt;
   ProgressTicker ticker(progress, Phase::Delaunay, 0.05, 0.99, order.size(), kInsertStride);
   Delaunay::Vertex_handle hint;
   for (const std::size_t i : order) {
@@ -106,7 +109,6 @@ Delaunay triangulate(const std::vector<Point>& samples, const Eigen::AlignedBox3
     }
     ticker.step();
   }
-  return dt;
 }
 
 // Every finite cell's circumcentre, computed once and robustly: CGAL's
@@ -185,6 +187,100 @@ std::size_t count_cells(const std::vector<std::array<std::int32_t, 2>>& pole_cel
   return static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
 }
 
+// Thrown on the early triangulation's thread when it is told to stop.
+struct Stopped {};
+
+}  // namespace
+
+struct EarlyDelaunay::State {
+  State(const std::vector<Point>& s, const Eigen::AlignedBox3d& b, double scale)
+      : samples(s), bounds(b), box_scale(scale), count(s.size()) {}
+
+  const std::vector<Point>& samples;
+  Eigen::AlignedBox3d bounds;
+  double box_scale;
+  std::size_t count;  // of the samples when it started
+  std::unique_ptr<Delaunay> dt = std::make_unique<Delaunay>();
+  SpatialSamples spatial;
+  std::atomic<bool> stopping{false};
+  std::atomic<double> fraction{0.0};  // of Phase::Delaunay, as triangulate reports it
+  std::future<bool> finished;         // true: dt and spatial are complete
+
+  bool fits(const std::vector<Point>& s, const Eigen::AlignedBox3d& b, double scale) const {
+    return &s == &samples && s.size() == count && b.min() == bounds.min() &&
+           b.max() == bounds.max() && scale == box_scale;
+  }
+};
+
+EarlyDelaunay::EarlyDelaunay(const std::vector<Point>& samples, const Eigen::AlignedBox3d& bounds,
+                             double box_scale)
+    : state_(std::make_unique<State>(samples, bounds, box_scale)) {
+  State& s = *state_;
+  try {
+    s.finished = std::async(std::launch::async, [&s] { return run(s); });
+  } catch (const std::system_error&) {  // no thread to be had: compute_poles triangulates
+  }
+}
+
+bool EarlyDelaunay::run(State& s) {
+  // The progress calls of triangulate (every few thousand insertions) are
+  // where it hears of a stop.
+  const ProgressCallback watch = [&s](Phase, double fraction) {
+    s.fraction.store(fraction, std::memory_order_relaxed);
+    if (s.stopping.load(std::memory_order_relaxed)) throw Stopped{};
+  };
+  try {
+    triangulate(s.samples, s.bounds, s.box_scale, watch, s.spatial, *s.dt);
+    return true;
+  } catch (...) {  // stopped, or out of memory: compute_poles triangulates itself
+    return false;
+  }
+}
+
+EarlyDelaunay::~EarlyDelaunay() { stop(); }
+
+void EarlyDelaunay::stop() {
+  state_->stopping = true;
+  if (state_->finished.valid()) state_->finished.wait();
+}
+
+namespace {
+
+// Waits for the early triangulation, passing its progress on: the caller's
+// callback hears of each of its reports within 20 ms (and may cancel), and
+// once more when it is done, so that the phase always reports from inside.
+// False if it stopped or did not finish.
+bool wait_for(EarlyDelaunay::State& early, const ProgressCallback& progress) {
+  using namespace std::chrono_literals;
+  double reported = 0.0;
+  while (early.finished.wait_for(20ms) != std::future_status::ready) {
+    const double now = std::clamp(early.fraction.load(), 0.01, 0.98);
+    if (now > reported) report(progress, Phase::Delaunay, reported = now);
+  }
+  report(progress, Phase::Delaunay, 0.99);
+  return early.finished.get();
+}
+
+// The triangulation of `samples`: the early one if it is theirs and
+// complete, else made here.
+std::unique_ptr<Delaunay> triangulation(const std::vector<Point>& samples,
+                                        const Eigen::AlignedBox3d& bounds, double box_scale,
+                                        const ProgressCallback& progress, EarlyDelaunay* early,
+                                        SpatialSamples& spatial) {
+  if (early) {
+    EarlyDelaunay::State& e = early->state();
+    if (e.fits(samples, bounds, box_scale) && e.finished.valid() && wait_for(e, progress)) {
+      spatial = std::move(e.spatial);
+      return std::move(e.dt);
+    }
+    early->stop();
+    e.dt.reset();
+  }
+  auto dt = std::make_unique<Delaunay>();
+  triangulate(samples, bounds, box_scale, progress, spatial, *dt);
+  return dt;
+}
+
 }  // namespace
 
 void index_pole_samples(PoleSet& poles) {
@@ -202,15 +298,17 @@ void index_pole_samples(PoleSet& poles) {
 }
 
 PoleSet compute_poles(const std::vector<Point>& samples, const Eigen::AlignedBox3d& bounds,
-                      const Options& options, const ProgressCallback& progress) {
+                      const Options& options, const ProgressCallback& progress,
+                      EarlyDelaunay* early) {
   SpatialSamples spatial;
   VoronoiVertices vv;
   {
     report(progress, Phase::Delaunay, 0.0);
-    const Delaunay dt = triangulate(samples, bounds, options.box_scale, progress, spatial);
+    const std::unique_ptr<Delaunay> dt =
+        triangulation(samples, bounds, options.box_scale, progress, early, spatial);
     report(progress, Phase::Delaunay, 1.0);
     report(progress, Phase::Poles, 0.0);
-    vv = voronoi_vertices(dt, progress);
+    vv = voronoi_vertices(*dt, progress);
     report(progress, Phase::Poles, 0.4);
   }  // the triangulation is no longer needed: its memory goes before the poles'
   report(progress, Phase::Poles, 0.45);

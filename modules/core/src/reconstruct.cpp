@@ -8,6 +8,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "internal/ball_refinement.h"
 #include "internal/crust_cleanup.h"
@@ -257,6 +258,18 @@ void locate_handles(const internal::PoleSet& poles, const internal::PowerDiagram
   for (HandleSite& site : r.handles) site.pole = static_cast<Index>(balls.ball_pole[site.pole]);
 }
 
+// With a second thread, the Delaunay triangulation of the samples starts
+// while the noise estimate runs: it only waits if the estimate chooses to
+// move or drop samples (300k ellipsoid, two threads: the estimate's
+// 0.12 s off the run). One thread keeps one thread.
+std::unique_ptr<internal::EarlyDelaunay> early_delaunay(const internal::PreparedSamples& prepared,
+                                                        const Options& options) {
+  const unsigned threads = options.threads ? options.threads : std::thread::hardware_concurrency();
+  if (!options.noise_auto || threads < 2) return nullptr;
+  return std::make_unique<internal::EarlyDelaunay>(prepared.samples, prepared.bounds,
+                                                   options.box_scale);
+}
+
 FinalBalls all_balls(const internal::PoleSet& poles, const std::vector<PoleLabel>& labels) {
   FinalBalls fb{std::vector<std::int32_t>(poles.size()), poles.centers, poles.radii, labels};
   for (std::size_t p = 0; p < poles.size(); ++p) fb.ball_pole[p] = static_cast<std::int32_t>(p);
@@ -287,6 +300,7 @@ Result reconstruct_with_normals(const std::vector<Point>& points,
   internal::PreparedSamples prepared = internal::prepare_samples(points);
   r.stats.input_points = points.size();
   r.options_used = options;
+  std::unique_ptr<internal::EarlyDelaunay> early = early_delaunay(prepared, options);
   // One kd-tree for the estimate, the outlier test and the first smoothing
   // round (nearest_samples.h); it is part of the estimate's time.
   std::unique_ptr<internal::NearestSamples> nearest;
@@ -301,6 +315,7 @@ Result reconstruct_with_normals(const std::vector<Point>& points,
   report(Phase::Preparing, 1.0);
   const Options& used = r.options_used;
   if (used.outlier_factor > 0 || used.smoothing_neighbors > 0) {
+    early.reset();  // the samples are about to change
     if (!nearest) nearest = std::make_unique<internal::NearestSamples>(prepared.samples);
     // The smoothing reads the normals as they come: whether they point out
     // or in, the two sides of a gap or a thin part face away from each other.
@@ -315,7 +330,8 @@ Result reconstruct_with_normals(const std::vector<Point>& points,
   r.stats.duplicates_merged = prepared.duplicates;
 
   const internal::PoleSet poles =
-      internal::compute_poles(prepared.samples, prepared.bounds, used, report);
+      internal::compute_poles(prepared.samples, prepared.bounds, used, report, early.get());
+  early.reset();
   r.stats.delaunay_cells = poles.delaunay_cells;
   internal::PowerDiagram diagram =
       internal::compute_power_diagram(poles.centers, poles.radii, report);

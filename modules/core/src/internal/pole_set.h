@@ -2,6 +2,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -40,10 +41,34 @@ struct PoleSet {
   std::size_t size() const { return centers.size(); }
 };
 
+// The Delaunay step begun early, on a thread of its own: reconstruct()
+// starts it while the noise estimate runs (given a second thread), and
+// compute_poles takes it over. The samples must stay as they are until
+// then; stop() (and the destructor) end the triangulation and wait for its
+// thread, after which compute_poles triangulates itself.
+class EarlyDelaunay {
+ public:
+  EarlyDelaunay(const std::vector<Point>& samples, const Eigen::AlignedBox3d& bounds,
+                double box_scale);
+  ~EarlyDelaunay();
+  EarlyDelaunay(const EarlyDelaunay&) = delete;
+  EarlyDelaunay& operator=(const EarlyDelaunay&) = delete;
+
+  void stop();
+  struct State;  // delaunay_poles.cpp
+  State& state() { return *state_; }
+
+ private:
+  static bool run(State& state);  // on the thread: true if it finished
+  std::unique_ptr<State> state_;
+};
+
 // Delaunay triangulation of samples plus the corners of a box box_scale times
-// the samples' bounding box, then the two poles of every sample.
+// the samples' bounding box (or `early`'s, if it triangulated these
+// samples), then the two poles of every sample.
 PoleSet compute_poles(const std::vector<Point>& samples, const Eigen::AlignedBox3d& bounds,
-                      const Options& options, const ProgressCallback& progress);
+                      const Options& options, const ProgressCallback& progress,
+                      EarlyDelaunay* early = nullptr);
 
 // Fills sample_offsets/samples from sample_poles.
 void index_pole_samples(PoleSet& poles);
