@@ -79,23 +79,28 @@ TEST(Cancellation, LongPhasesReportFromInside) {
   EXPECT_GE(inner[Phase::Crust], 4);
 }
 
+// A run cancelled at its first report inside (or at the end of) `stop`
+// throws Cancelled and reports nothing after it.
+void expect_cancel_in(Phase stop, const Options& o) {
+  SCOPED_TRACE(phase_name(stop));
+  bool after_stop = false;
+  EXPECT_THROW(reconstruct(sphere(), o,
+                           [&](Phase p, double f) {
+                             EXPECT_FALSE(after_stop) << "a report after the cancel";
+                             if (p == stop && f > 0.0) {
+                               after_stop = true;
+                               throw Cancelled();
+                             }
+                           }),
+               Cancelled);
+}
+
 TEST(Cancellation, ThrowingCancelledStopsEveryPhaseAndTheNextRunIsTheSame) {
   const Options o = with_refinement();
   const Result reference = reconstruct(sphere(), o);
   for (Phase stop : {Phase::Preparing, Phase::Delaunay, Phase::Poles, Phase::PowerDiagram,
-                     Phase::Labeling, Phase::Refinement, Phase::Crust, Phase::PowerShape}) {
-    SCOPED_TRACE(phase_name(stop));
-    bool after_stop = false;
-    EXPECT_THROW(reconstruct(sphere(), o,
-                             [&](Phase p, double f) {
-                               EXPECT_FALSE(after_stop) << "a report after the cancel";
-                               if (p == stop && f > 0.0) {
-                                 after_stop = true;
-                                 throw Cancelled();
-                               }
-                             }),
-                 Cancelled);
-  }
+                     Phase::Labeling, Phase::Refinement, Phase::Crust, Phase::PowerShape})
+    expect_cancel_in(stop, o);
   const Result again = reconstruct(sphere(), o, [](Phase, double) {});
   EXPECT_EQ(again.crust.vertices, reference.crust.vertices);
   EXPECT_EQ(again.crust.faces.indices, reference.crust.faces.indices);
@@ -107,19 +112,7 @@ TEST(Cancellation, TheEarlyTriangulationStopsWithTheRun) {
   Options o;
   o.threads = 2;
   const Result reference = reconstruct(sphere(), o);
-  for (Phase stop : {Phase::Preparing, Phase::Delaunay}) {
-    SCOPED_TRACE(phase_name(stop));
-    bool after_stop = false;
-    EXPECT_THROW(reconstruct(sphere(), o,
-                             [&](Phase p, double f) {
-                               EXPECT_FALSE(after_stop) << "a report after the cancel";
-                               if (p == stop && f > 0.0) {
-                                 after_stop = true;
-                                 throw Cancelled();
-                               }
-                             }),
-                 Cancelled);
-  }
+  for (Phase stop : {Phase::Preparing, Phase::Delaunay}) expect_cancel_in(stop, o);
   o.threads = 1;
   const Result sequential = reconstruct(sphere(), o);
   EXPECT_EQ(sequential.crust.vertices, reference.crust.vertices);
