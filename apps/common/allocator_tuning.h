@@ -11,7 +11,9 @@
 //
 // Skipped where it cannot apply (not Linux with glibc, no /proc) and where
 // the user has set glibc.malloc.hugetlb in GLIBC_TUNABLES already;
-// POWERCRUST_ALLOCATOR_TUNING=0 turns it off.
+// POWERCRUST_ALLOCATOR_TUNING=0 turns it off. The re-executed app puts the
+// environment back as the user had it, for what it starts (the browser of
+// --snapshot).
 
 namespace powercrust::app {
 

@@ -164,4 +164,15 @@ if "$app" "$work/outward.xyz" -o "$work/out/no.ply" 2>"$work/stderr" &&
 else
   echo "FAIL normals"; cat "$work/stderr"; failures=$((failures + 1))
 fi
+# The app re-executes itself once with glibc's malloc tunables (huge pages,
+# a heap that keeps what it frees; allocator_tuning.h): the solid is the
+# same byte for byte with that turned off, or beside the user's tunables.
+if "$app" "$work/torus.xyz" -o "$work/out/tuned.ply" -q &&
+   POWERCRUST_ALLOCATOR_TUNING=0 "$app" "$work/torus.xyz" -o "$work/out/untuned.ply" -q &&
+   GLIBC_TUNABLES=glibc.malloc.arena_max=2 "$app" "$work/torus.xyz" -o "$work/out/user.ply" -q &&
+   cmp -s "$work/out/tuned.ply" "$work/out/untuned.ply" && cmp -s "$work/out/tuned.ply" "$work/out/user.ply"; then
+  echo "ok   allocator tuning: the same solid tuned, untuned and beside the user's tunables"
+else
+  echo "FAIL allocator tuning"; failures=$((failures + 1))
+fi
 exit $((failures > 0))
