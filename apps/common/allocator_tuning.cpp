@@ -22,10 +22,14 @@ constexpr const char* kUserTunables = "POWERCRUST_USER_GLIBC_TUNABLES";
 // hugetlb=1: madvise(MADV_HUGEPAGE) on what malloc takes from the kernel.
 // mmap_threshold and trim_threshold at their maximum: large arrays come
 // from the heap and freed memory stays there for the next phase. top_pad:
-// the heap grows 64 MB at a time, whole huge pages.
+// the heap grows 64 MB at a time, whole huge pages. arena_max=1: one heap
+// for all threads; with one per thread, what the early triangulation's
+// thread freed stayed in its heap, out of the others' reach (300k bumpy
+// sphere on two threads: 483 MB peak, 355 MB with one heap, as fast).
 constexpr const char* kTunables =
     "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=4294967295:"
-    "glibc.malloc.trim_threshold=4294967295:glibc.malloc.top_pad=67108864";
+    "glibc.malloc.trim_threshold=4294967295:glibc.malloc.top_pad=67108864:"
+    "glibc.malloc.arena_max=1";
 
 #if defined(__linux__) && defined(__GLIBC__)
 // In the re-executed app: glibc has read the tunables, so the environment
