@@ -238,11 +238,14 @@ struct Options {
   bool repair_self_intersections = true;
 
   // Worker threads (oneTBB); 0 = all hardware threads. The noise handling
-  // (CGAL's point-set processing) and the per-cell and per-sample passes of
-  // the poles step run in parallel; the result is the same for any number.
-  // CGAL's Parallel_tag triangulations were measured slower on 2 cores (1M
-  // ellipsoid Delaunay 5-7 s sequential, 10.7-31 s with 2 threads), so both
-  // triangulations stay sequential.
+  // (CGAL's point-set processing), the per-cell and per-sample passes of
+  // the poles step and the crust check's pair tests run in parallel; the
+  // result is the same for any number. With two or more, the Delaunay
+  // triangulation starts on a thread of its own during the noise estimate
+  // (made again if the samples are then denoised), and the crust mesh's
+  // vertex distances (powercrust::mesh) use as many. CGAL's Parallel_tag
+  // triangulations were measured slower on 2 cores (1M ellipsoid Delaunay
+  // 3.9-7 s sequential, 5.6-31 s with 2 threads), so both stay sequential.
   unsigned threads = 0;
 };
 
