@@ -18,7 +18,7 @@ void add_pipeline_options(CLI::App& cli, Arguments& a) {
       ->check(CLI::IsMember({"own", "pcl"}))
       ->capture_default_str();
   cli.add_option("--global", a.global, "Global alignment after pairwise ICP: joint (all poses at once), rounds, lum, none, or "
-                 "auto (joint for poses found from the data, rounds for a conf's)")
+                 "auto (joint)")
       ->check(CLI::IsMember({"auto", "joint", "rounds", "lum", "none"}))
       ->capture_default_str();
   cli.add_option("--global-rounds", p.registration.global_rounds,
@@ -63,17 +63,18 @@ void add_arguments(CLI::App& cli, Arguments& a) {
                  "The medial axis (power shape) (default with no -o: out/NAME_mat.ply)");
   cli.add_option("--json", a.json, "Also write the summary as JSON here");
   cli.add_option("--samples", a.samples,
-                 "Also write the merged samples the power crust used, with their normals where "
-                 "known (.xyz or .ply; powercrust reads them back)");
+                 "Also write the merged samples handed to the power crust (before its noise "
+                 "handling), with their normals where known (.xyz or .ply; powercrust run on "
+                 "them with the same options builds the same solid)");
   cli.add_flag("-q,--quiet", a.quiet, "Print nothing but errors");
   powercrust::app::add_report_options(cli, a.report);  // default with no -o: out/NAME_report.html
   add_pipeline_options(cli, a);
   powercrust::app::add_input_options(cli, a.input);
-  // Overlapping range scans disagree by the scanner's noise, so §6.1's
-  // skinnyness test is on by default here (--noise=0 turns it off).
-  // Measured on the bunny: genus 10 and a second, 7-face component
-  // without it; genus 8 and one component with lambda 0.2.
-  a.crust.noise_lambda = 0.2;
+  // The crust options' defaults are the powercrust app's: --noise auto
+  // measures the merged scans (the bunny's 0.17, the Buddha's 0.22) and
+  // turns §6.1's skinnyness test on from 0.1. A preset lambda here made
+  // scan2solid's default differ from powercrust's on merges cleaner than
+  // that (two bunny scans, joint-aligned: 0.099).
   // A handle the scans do not support is what a user looks for first:
   // say where each one is.
   a.crust.locate_handles = true;

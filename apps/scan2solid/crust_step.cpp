@@ -39,6 +39,10 @@ CrustOutput crust_of_merged_scans(const std::vector<powercrust::Point>& merged,
     throw powercrust::Error(crust.getLastError());
   }
   out.result = crust.getSharedResult();
+  for (const pcl::PointNormal& p : *cloud) {
+    out.samples.push_back(p.getVector3fMap().cast<double>());
+    if (!normals.empty()) out.normals.push_back(p.getNormalVector3fMap().cast<double>());
+  }
   return out;
 }
 

@@ -15,6 +15,11 @@ namespace scan2solid::app {
 struct CrustOutput {
   std::shared_ptr<const powercrust::Result> result;
   powercrust::mesh::PolyMesh solid;  // the crust, with its medial-axis properties
+  // The samples and normals handed to the class, as its float cloud holds
+  // them: what --samples writes, so that the powercrust app, reading them
+  // with the same options, builds the same solid (the Result's samples are
+  // the ones left after its noise handling, which would run again).
+  std::vector<powercrust::Point> samples, normals;
 };
 
 // `normals`: empty, or one per merged point (zero = unknown), given to the

@@ -121,7 +121,7 @@ int run(Arguments& a) {
   summary.has_crust = true;
   summary.crust = crust_summary(result, a.crust, scans);
 
-  scan2solid::app::write_outputs(plan, result, crust.solid, summary, start);
+  scan2solid::app::write_outputs(plan, crust, summary, start);
   if (!a.quiet) scan2solid::print_summary(summary, stderr);
   return powercrust::app::solid_exit_code("scan2solid", summary.crust.topology, result.stats);
 }

@@ -62,8 +62,10 @@ std::string conf_of(const Plan& plan, const RunSummary& summary) {
 
 }  // namespace
 
-void write_outputs(const Plan& plan, const powercrust::Result& result, const pm::PolyMesh& solid,
-                   RunSummary& summary, std::chrono::steady_clock::time_point start) {
+void write_outputs(const Plan& plan, const CrustOutput& crust, RunSummary& summary,
+                   std::chrono::steady_clock::time_point start) {
+  const powercrust::Result& result = *crust.result;
+  const pm::PolyMesh& solid = crust.solid;
   const auto writing = std::chrono::steady_clock::now();
   const pm::PolyMesh medial_axis =
       plan.medial_axis.empty() ? pm::PolyMesh() : pm::medial_axis_mesh(result);
@@ -78,7 +80,7 @@ void write_outputs(const Plan& plan, const powercrust::Result& result, const pm:
               [&](const std::string& path) { pm::write_text_file(conf_of(plan, summary), path); });
   if (!plan.samples.empty())
     write_all({plan.samples}, done, [&](const std::string& path) {
-      powercrust::mesh::write_point_file(result.samples, path, result.sample_normals);
+      powercrust::mesh::write_point_file(crust.samples, path, crust.normals);
     });
   powercrust::report::ReportContent content = report_content(summary);
   powercrust::app::add_worst_points({plan.report, plan.snapshot, plan.reference}, solid, content);

@@ -3,9 +3,8 @@
 // Writing a run's files: all of them or none.
 #include <chrono>
 
+#include "crust_step.h"
 #include "plan.h"
-#include "powercrust/mesh/poly_mesh.h"
-#include "powercrust/result.h"
 #include "summary.h"
 
 namespace scan2solid::app {
@@ -15,9 +14,9 @@ namespace scan2solid::app {
 // summary (each atomically), and removes the files already written if a
 // later one fails. Fills summary.outputs, write_seconds and total_seconds
 // (counted from `start`).
-// solid: the crust as pcl::PowerCrust made it (mesh::crust_mesh of result).
-void write_outputs(const Plan& plan, const powercrust::Result& result,
-                   const powercrust::mesh::PolyMesh& solid, RunSummary& summary,
+// crust: the Result and solid as pcl::PowerCrust made them, and the
+// samples it was given (for --samples).
+void write_outputs(const Plan& plan, const CrustOutput& crust, RunSummary& summary,
                    std::chrono::steady_clock::time_point start);
 
 }  // namespace scan2solid::app

@@ -84,7 +84,7 @@ TEST_F(TwoScans, ReportsWhichNormalsWereReadAndWhichFitted) {
   const RegistrationReport report = register_scans(scans);
   EXPECT_EQ(report.normals_given, scans[0].points.size() - 1);
   EXPECT_EQ(report.normals_fitted, scans[1].points.size() + 1);
-  EXPECT_EQ(report.global, GlobalMethod::Rounds);  // Auto, for given poses
+  EXPECT_EQ(report.global, GlobalMethod::Joint);  // Auto
 }
 
 TEST_F(TwoScans, NoRefineOnlyMeasures) {

@@ -97,8 +97,6 @@ void register_active(std::vector<Scan>& scans, const std::vector<std::size_t>& a
                      const PipelineOptions& o, const StageProgress& progress, PipelineReport& r) {
   std::vector<Scan> subset;
   RegistrationOptions ro = o.registration;
-  if (ro.global == GlobalMethod::Auto)
-    ro.global = r.poses_searched ? GlobalMethod::Joint : GlobalMethod::Rounds;
   for (std::size_t k = 0; k < active.size(); ++k) {
     if (active[k] == o.registration.anchor) ro.anchor = k;
     subset.push_back(std::move(scans[active[k]]));

@@ -157,15 +157,15 @@ void refine(Workspace& w, const RegistrationOptions& o, const StageProgress& pro
     icp_sweep(w, progress, Stage::Pairwise);
   }
   if (o.global == GlobalMethod::None) return;
-  if (o.global != GlobalMethod::Joint && o.global_rounds < 1) return;
-  r.global = o.global == GlobalMethod::Auto ? GlobalMethod::Rounds : o.global;
+  const bool joint = o.global == GlobalMethod::Joint || o.global == GlobalMethod::Auto;
+  if (!joint && o.global_rounds < 1) return;
+  r.global = o.global == GlobalMethod::Auto ? GlobalMethod::Joint : o.global;
   StageTimer timer(r.stage_seconds[int(Stage::Global)]);
-  const int steps = o.global == GlobalMethod::Joint ? o.joint_iterations : o.global_rounds;
+  const int steps = r.global == GlobalMethod::Joint ? o.joint_iterations : o.global_rounds;
   report(progress, Stage::Global, 0, std::size_t(steps));
-  if (o.global == GlobalMethod::Lum) lum_rounds(w, o, progress, o.anchor);
-  if (o.global == GlobalMethod::Rounds || o.global == GlobalMethod::Auto)
-    sweep_rounds(w, o, progress);
-  if (o.global == GlobalMethod::Joint) joint_global(w, o, progress);
+  if (r.global == GlobalMethod::Lum) lum_rounds(w, o, progress, o.anchor);
+  if (r.global == GlobalMethod::Rounds) sweep_rounds(w, o, progress);
+  if (r.global == GlobalMethod::Joint) joint_global(w, o, progress);
 }
 
 // Trees, normals, the sample spacing and the distances derived from it, and

@@ -29,11 +29,13 @@ namespace powercrust::scan {
 // poses found without it, it ends within 0.011 mm. Rounds is not (each ICP
 // minimises its own scan's distances, a game rather than a descent) and
 // drifts: on the Buddha 0.61 mm from the conf after 3 rounds, 1.99 mm after
-// 10, 11 mm after 40, the residuals rising. Joint's optimum lies farther
-// from given poses that came out of a larger alignment (the Buddha's conf
-// aligned other scan groups too: 1.96 mm), hence Auto.
+// 10, 11 mm after 40, the residuals rising. Hence Joint for given poses too
+// (2026-12-24, same run: Buddha residual per scan 37-55 um against rounds'
+// 59-74, solid in 24 s against 30 s; bunny the same 9.3 s, every scan's
+// residual at or below rounds'), though its optimum lies 1.96 mm from the
+// Buddha's conf, which Stanford aligned together with other scan groups.
 enum class GlobalMethod {
-  Auto,    // Joint for poses found from the data, Rounds for given poses
+  Auto,    // the default: Joint
   None,    // pairwise ICP only
   Rounds,  // repeated Gauss-Seidel rounds of "each scan against all its neighbours"
   Lum,     // Lu & Milios over the pairs' correspondences (pcl LUM), repeated
@@ -56,7 +58,7 @@ struct RegistrationOptions {
   double neighbour_gate = 8;
   double min_overlap = 0.1;
   double min_normal_cos = 0.5;  // matched normals within 60 degrees
-  GlobalMethod global = GlobalMethod::Auto;  // register_scans: Auto is Rounds
+  GlobalMethod global = GlobalMethod::Auto;  // Auto is Joint
   int global_rounds = 3;
   int lum_iterations = 5;  // LUM solves per round
   int joint_iterations = 50;  // Joint: at most this many solves
