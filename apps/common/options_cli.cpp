@@ -39,7 +39,7 @@ void add_basic_options(CLI::App& cli, Options& o) {
                  "(0 = keep all poles)")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  cli.add_option("--threads", o.threads, "Worker threads for the noise handling and the poles (0 = all cores; the triangulations run on one)")->capture_default_str();
+  cli.add_option("--threads", o.threads, "Worker threads for the noise handling and the poles, in scan2solid also the scans' filter, pose search and registration (0 = all cores; the triangulations run on one; the output is the same for any count)")->capture_default_str();
 }
 
 // An option whose value may be left out swallows a file name after it.

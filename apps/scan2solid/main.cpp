@@ -66,6 +66,8 @@ void apply_arguments(Arguments& a) {
                                     : scan2solid::GlobalMethod::Auto;
   r.icp_method = a.icp == "pcl" ? scan2solid::IcpMethod::Pcl : scan2solid::IcpMethod::Own;
   a.pipeline.search.icp_method = r.icp_method;
+  // --threads counts for the scan steps too.
+  r.threads = a.pipeline.search.threads = a.crust.threads;
 }
 
 scan2solid::CrustSummary crust_summary(const powercrust::Result& result,

@@ -36,7 +36,8 @@ powercrust_module_library(scan
   src/pcl_console.cpp
 )
 target_link_libraries(powercrust_scan PUBLIC PowerCrust::core Eigen3::Eigen pcl_common
-  PRIVATE pcl_io pcl_search pcl_kdtree pcl_features pcl_filters pcl_registration FLANN::FLANN)
+  PRIVATE pcl_io pcl_search pcl_kdtree pcl_features pcl_filters pcl_registration FLANN::FLANN
+  powercrust_cgal)
 # GCC 12's -Warray-bounds misfires inside Eigen's Umeyama, which PCL's SVD
 # transformation estimation (used by SampleConsensusPrerejective)
 # and ICP instantiate: a known false positive in headers this project does

@@ -49,6 +49,31 @@ TEST_F(PoseSearch, IdentityPosesComeBackToTheConf) {
   EXPECT_GT(rotation_degrees(scans[0].initial_pose, scans[1].initial_pose), 30.0);
 }
 
+// The filter, the trees and features, the pairs' verifying ICP, the
+// overlaps, residuals and joint matching run on worker threads; the
+// RANSAC one pair at a time. Every pose and merged sample must come out
+// the same, bit for bit, on one thread and on three.
+TEST_F(PoseSearch, PosesAndSamplesAreTheSameForAnyThreadCount) {
+  std::vector<Scan> scans = *scans_;
+  for (Scan& s : scans) s.pose = Pose::Identity();
+  std::vector<PipelineResult> results;
+  for (unsigned threads : {1u, 3u}) {
+    PipelineOptions o = searching();
+    o.search.threads = o.registration.threads = threads;
+    results.push_back(process_scans(scans, o));
+  }
+  for (std::size_t s = 0; s < scans.size(); ++s) {
+    EXPECT_TRUE(results[0].report.scans[s].found.matrix() ==
+                results[1].report.scans[s].found.matrix()) << scans[s].name;
+    EXPECT_TRUE(results[0].report.scans[s].pose.matrix() ==
+                results[1].report.scans[s].pose.matrix()) << scans[s].name;
+    EXPECT_EQ(results[0].report.scans[s].alignment.residual_after,
+              results[1].report.scans[s].alignment.residual_after) << scans[s].name;
+  }
+  EXPECT_EQ(results[0].points, results[1].points);
+  EXPECT_EQ(results[0].report.pairs_kept.size(), results[1].report.pairs_kept.size());
+}
+
 // The same scans as PCL clouds, each in an arbitrary frame of its own.
 TEST_F(PoseSearch, ArbitraryFramesThroughThePclInterface) {
   std::vector<CloudScan> clouds;

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include "powercrust/scan/point_to_plane.h"
+#include "scan_threads.h"
 
 namespace powercrust::scan {
 namespace {
@@ -72,15 +73,21 @@ struct NormalEquations {
 NormalEquations joint_step(const std::vector<ScanSurface>& surfaces, std::vector<Pose>& poses,
                            const std::vector<std::vector<std::size_t>>& samples,
                            const OverlapGraph& graph, const std::vector<int>& block, int blocks,
-                           double gate, double scale, double min_normal_cos, double& largest) {
+                           double gate, double scale, double min_normal_cos, unsigned threads,
+                           double& largest) {
   std::vector<Point> centre(surfaces.size());
   for (std::size_t i = 0; i < surfaces.size(); ++i)
     centre[i] = world_centroid(surfaces[i], poses[i], samples[i]);
   NormalEquations eq(blocks);
   eq.scale = scale;
   const ScanGeometry geometry{surfaces, poses};
+  std::vector<std::vector<Match>> matches(surfaces.size());
+  for_each_index(surfaces.size(), threads, [&](std::size_t s) {
+    matches[s] = find_matches(geometry, s, samples[s], graph[s], {gate, min_normal_cos});
+  });
+  // Summed in scan order, whatever the thread count.
   for (std::size_t s = 0; s < surfaces.size(); ++s)
-    for (const Match& m : find_matches(geometry, s, samples[s], graph[s], {gate, min_normal_cos}))
+    for (const Match& m : matches[s])
       eq.add(m, block[s], centre[s], block[m.target_scan], centre[m.target_scan]);
   // A little damping: an overlap that slides freely in some direction (a
   // surface of revolution) then stays where it is in that direction.
@@ -115,7 +122,8 @@ JointOutcome joint_alignment(const std::vector<ScanSurface>& surfaces, std::vect
     ++out.iterations;
     double largest = 0;
     const NormalEquations eq = joint_step(surfaces, poses, samples, graph, block, blocks, gate,
-                                          scale, settings.min_normal_cos, largest);
+                                          scale, settings.min_normal_cos, settings.threads,
+                                          largest);
     if (step) step(out.iterations);
     // A singular system, or no overlap left: keep the poses as they are.
     if (largest < 0 || eq.matches.empty()) break;

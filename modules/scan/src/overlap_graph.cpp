@@ -4,23 +4,28 @@
 #include <algorithm>
 #include <queue>
 
+#include "scan_threads.h"
+
 namespace powercrust::scan {
 
 OverlapGraph find_overlaps(const ScanGeometry& scans,
                            const std::vector<std::vector<std::size_t>>& samples,
-                           const MatchRule& rule, double min_fraction) {
+                           const MatchRule& rule, double min_fraction, unsigned threads) {
   const std::size_t n = scans.surfaces.size();
-  OverlapGraph graph(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  std::vector<std::vector<std::size_t>> reaches(n);  // reaches[i]: the j that i overlaps
+  for_each_index(n, threads, [&](std::size_t i) {
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j || samples[i].empty()) continue;
       const double hits = double(find_matches(scans, i, samples[i], {j}, rule).size());
-      if (hits >= min_fraction * double(samples[i].size())) {
-        graph[i].push_back(j);
-        graph[j].push_back(i);
-      }
+      if (hits >= min_fraction * double(samples[i].size())) reaches[i].push_back(j);
     }
-  }
+  });
+  OverlapGraph graph(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j : reaches[i]) {
+      graph[i].push_back(j);
+      graph[j].push_back(i);
+    }
   for (auto& list : graph) {
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());

@@ -6,6 +6,7 @@
 #include "powercrust/error.h"
 #include "powercrust/scan/pose_difference.h"
 #include "powercrust/scan/scan_merge.h"
+#include "scan_threads.h"
 
 namespace powercrust::scan {
 namespace {
@@ -29,10 +30,11 @@ void keep_samples(Scan& scan, const std::vector<std::size_t>& kept) {
 void filter_scans(std::vector<Scan>& scans, const PipelineOptions& o,
                   const StageProgress& progress) {
   report(progress, Stage::Filtering, 0, scans.size());
-  for (std::size_t s = 0; s < scans.size(); ++s) {
-    if (o.filter) keep_samples(scans[s], outlier_free_indices(scans[s].points, o.outliers));
-    report(progress, Stage::Filtering, s + 1, scans.size());
-  }
+  if (o.filter)
+    for_each_index(scans.size(), o.registration.threads, [&](std::size_t s) {
+      keep_samples(scans[s], outlier_free_indices(scans[s].points, o.outliers));
+    });
+  report(progress, Stage::Filtering, scans.size(), scans.size());
 }
 
 // A scan's normals as read (a file's own, or its range grid's, which face

@@ -3,10 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <optional>
 
 #include "powercrust/error.h"
 #include "powercrust/scan/icp.h"
 #include "powercrust/scan/pose_difference.h"
+#include "scan_threads.h"
 
 namespace powercrust::scan {
 namespace {
@@ -42,15 +45,22 @@ void prepare(Workspace& w, const std::vector<Scan>& scans, const PoseSearchOptio
   for (const Scan& scan : scans) {
     if (scan.points.size() < 3)
       throw powercrust::Error(scan.name + ": fewer than 3 points left to register");
-    w.surfaces.emplace_back(scan.points, ScanSurface::kNormalNeighbours, scan.normals);
     w.samples.push_back(even_subset(scan.points.size(), o.icp_samples));
   }
+  const std::size_t n = scans.size();
+  std::vector<std::optional<ScanSurface>> surfaces(n);
+  for_each_index(n, o.threads, [&](std::size_t s) {
+    surfaces[s].emplace(scans[s].points, ScanSurface::kNormalNeighbours, scans[s].normals);
+  });
+  for (auto& s : surfaces) w.surfaces.push_back(std::move(*s));
   w.spacing = median_sample_spacing(w.surfaces);
   w.voxel = feature_voxel(scans, w.spacing, o.coarse.feature_points);
-  for (std::size_t s = 0; s < scans.size(); ++s) {
-    w.features.emplace_back(scans[s].points, w.voxel, o.coarse);
-    report(progress, Stage::PoseSearch, std::min(s + 1, total - 1), total);
-  }
+  std::vector<std::optional<ScanFeatures>> features(n);
+  for_each_index(n, o.threads, [&](std::size_t s) {
+    features[s].emplace(scans[s].points, w.voxel, o.coarse);
+  });
+  for (auto& f : features) w.features.push_back(std::move(*f));
+  report(progress, Stage::PoseSearch, std::min(n, total - 1), total);
 }
 
 // ICP from the coarse guess, then how much the two scans overlap there.
@@ -79,13 +89,33 @@ double turn_degrees(const Pose& pose) {
   return rotation_degrees(Pose::Identity(), pose);
 }
 
-bool try_pair(const Workspace& w, std::size_t i, std::size_t j, const PoseSearchOptions& o,
-              const CoarseOptions& coarse, std::vector<PairEdge>& edges) {
-  const CoarseMatch m = coarse_align(w.features[j], w.features[i], w.voxel, coarse);
-  PairEdge edge;
-  if (!m.found || !verify(w, j, i, orthonormal(m.source_to_target), o, edge)) return false;
-  edges.push_back(edge);
-  return true;
+using ScanPairs = std::vector<std::pair<std::size_t, std::size_t>>;
+
+// Each pair (i, j): j coarse-aligned to i, then verified. The coarse step
+// (RANSAC on std::rand, reseeded each call) runs one pair at a time and in
+// order; the verifying ICP runs beside it. Kept pairs are added to `edges`
+// in pair order; after each pair, `step` hears the pair's index.
+std::vector<bool> try_pairs(const Workspace& w, const ScanPairs& pairs, const PoseSearchOptions& o,
+                            const CoarseOptions& coarse, std::vector<PairEdge>& edges,
+                            const std::function<void(std::size_t)>& step) {
+  std::vector<bool> kept(pairs.size(), false);
+  ordered_pipeline(
+      pairs.size(), o.threads,
+      [&](std::size_t k) {
+        return coarse_align(w.features[pairs[k].second], w.features[pairs[k].first], w.voxel,
+                            coarse);
+      },
+      [&](std::size_t k, const CoarseMatch& m) {
+        PairEdge edge;
+        const bool ok = m.found && verify(w, pairs[k].second, pairs[k].first,
+                                          orthonormal(m.source_to_target), o, edge);
+        return ok ? std::optional<PairEdge>(edge) : std::nullopt;
+      },
+      [&](std::size_t k, const std::optional<PairEdge>& edge) {
+        if (edge) edges.push_back(*edge), kept[k] = true;
+        if (step) step(k);
+      });
+  return kept;
 }
 
 // Every pair, coarse-aligned and verified; then, for the scans that no
@@ -95,19 +125,22 @@ std::vector<PairEdge> all_pairs(const Workspace& w, const PoseSearchOptions& o, 
                                 std::size_t total, std::size_t& tried) {
   std::vector<PairEdge> edges;
   const std::size_t n = w.surfaces.size();
-  std::vector<std::vector<bool>> kept(n, std::vector<bool>(n, false));
+  ScanPairs pairs;
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
-      ++tried;
-      kept[i][j] = try_pair(w, i, j, o, o.coarse, edges);
-      report(progress, Stage::PoseSearch, std::min(++done, total - 1), total);  // done: at the end
-    }
+    for (std::size_t j = i + 1; j < n; ++j) pairs.emplace_back(i, j);
+  tried += pairs.size();
+  const std::vector<bool> kept = try_pairs(w, pairs, o, o.coarse, edges, [&](std::size_t) {
+    report(progress, Stage::PoseSearch, std::min(++done, total - 1), total);  // done: at the end
+  });
   const std::vector<bool> placed = spanning_pose_tree(n, edges, anchor).placed;
+  ScanPairs again;
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    if (!kept[k] && (!placed[pairs[k].first] || !placed[pairs[k].second]))
+      again.push_back(pairs[k]);
   CoarseOptions harder = o.coarse;
   harder.iterations = std::max(o.retry_iterations, o.coarse.iterations);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j)
-      if (!kept[i][j] && (!placed[i] || !placed[j])) ++tried, try_pair(w, i, j, o, harder, edges);
+  tried += again.size();
+  try_pairs(w, again, o, harder, edges, {});
   return edges;
 }
 

@@ -3,12 +3,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 #include "powercrust/scan/icp.h"
 #include "powercrust/scan/joint_alignment.h"
 #include "powercrust/scan/lum_alignment.h"
 #include "powercrust/scan/overlap_graph.h"
 #include "powercrust/error.h"
+#include "scan_threads.h"
 
 namespace powercrust::scan {
 namespace {
@@ -41,14 +43,18 @@ void build_surfaces(Workspace& w, const std::vector<Scan>& scans, const Registra
   for (const Scan& scan : scans) {
     if (scan.points.size() < 3)
       throw powercrust::Error(scan.name + ": fewer than 3 points left to register");
-    w.surfaces.emplace_back(scan.points, o.normal_neighbours, scan.normals);
     w.poses.push_back(scan.pose);
     const std::size_t n = scan.points.size();
     w.icp_samples.push_back(even_subset(n, o.icp_samples));
     // A different offset: the residual is not measured on the ICP's own samples.
     w.residual_samples.push_back(even_subset(n, o.residual_samples, 1));
-    report(progress, Stage::Surfaces, w.surfaces.size(), scans.size());
   }
+  std::vector<std::optional<ScanSurface>> surfaces(scans.size());
+  for_each_index(scans.size(), o.threads, [&](std::size_t s) {
+    surfaces[s].emplace(scans[s].points, o.normal_neighbours, scans[s].normals);
+  });
+  for (auto& s : surfaces) w.surfaces.push_back(std::move(*s));
+  report(progress, Stage::Surfaces, scans.size(), scans.size());
 }
 
 void set_distances(Workspace& w, const RegistrationOptions& o, double spacing) {
@@ -61,8 +67,8 @@ void set_distances(Workspace& w, const RegistrationOptions& o, double spacing) {
   w.icp.method = o.icp_method;
 }
 
-void measure(const Workspace& w, std::vector<ScanAlignment>& out, bool before) {
-  for (std::size_t s = 0; s < w.surfaces.size(); ++s) {
+void measure(const Workspace& w, std::vector<ScanAlignment>& out, bool before, unsigned threads) {
+  for_each_index(w.surfaces.size(), threads, [&](std::size_t s) {
     const auto& samples = w.residual_samples[s];
     const auto matches = w.graph[s].empty()
                              ? std::vector<Match>{}
@@ -71,7 +77,7 @@ void measure(const Workspace& w, std::vector<ScanAlignment>& out, bool before) {
     const double fraction = samples.empty() ? 0 : double(matches.size()) / double(samples.size());
     (before ? out[s].residual_before : out[s].residual_after) = residual;
     (before ? out[s].overlap_before : out[s].overlap_after) = fraction;
-  }
+  });
 }
 
 // One Gauss-Seidel sweep: each scan (not the anchor) against its neighbours
@@ -135,6 +141,7 @@ void joint_global(Workspace& w, const RegistrationOptions& o, const StageProgres
   settings.end_distance = w.icp.end_distance;
   settings.min_normal_cos = o.min_normal_cos;
   settings.min_motion = w.icp.min_motion;
+  settings.threads = o.threads;
   const auto step = [&](int iteration) {
     report(progress, Stage::Global, std::size_t(iteration), std::size_t(o.joint_iterations));
   };
@@ -182,15 +189,15 @@ void prepare(Workspace& w, const std::vector<Scan>& scans, const RegistrationOpt
   r.spacing = median_sample_spacing(w.surfaces);
   set_distances(w, o, r.spacing);
   const MatchRule near{o.neighbour_gate * r.spacing, o.min_normal_cos};
-  w.graph = find_overlaps(w.geometry(), w.icp_samples, near, o.min_overlap);
+  w.graph = find_overlaps(w.geometry(), w.icp_samples, near, o.min_overlap, o.threads);
   w.order = breadth_first_order(w.graph, o.anchor);
 }
 
-void timed_measure(const Workspace& w, RegistrationReport& r, Stage stage,
+void timed_measure(const Workspace& w, RegistrationReport& r, Stage stage, unsigned threads,
                    const StageProgress& progress) {
   StageTimer timer(r.stage_seconds[int(stage)]);
   report(progress, stage, 0, 1);
-  measure(w, r.scans, stage == Stage::ResidualsBefore);
+  measure(w, r.scans, stage == Stage::ResidualsBefore, threads);
   report(progress, stage, 1, 1);
 }
 
@@ -215,10 +222,10 @@ RegistrationReport register_scans(std::vector<Scan>& scans, const RegistrationOp
   r.scans.resize(scans.size());
   Workspace w;
   prepare(w, scans, o, progress, r);
-  timed_measure(w, r, Stage::ResidualsBefore, progress);
+  timed_measure(w, r, Stage::ResidualsBefore, o.threads, progress);
   const bool refined = o.refine && scans.size() > 1;
   if (refined) refine(w, o, progress, r);
-  if (refined) timed_measure(w, r, Stage::ResidualsAfter, progress);
+  if (refined) timed_measure(w, r, Stage::ResidualsAfter, o.threads, progress);
   const std::vector<bool> reached = reachable(w.graph, o.anchor);
   for (std::size_t s = 0; s < scans.size(); ++s) {
     ScanAlignment& a = r.scans[s];

@@ -27,6 +27,7 @@ struct JointSettings {
   double min_normal_cos = 0.5;
   // Converged when an iteration moves no sample farther (world units).
   double min_motion = 0;
+  unsigned threads = 0;  // for the matching (0: all cores); same poses for any count
 };
 
 struct JointOutcome {

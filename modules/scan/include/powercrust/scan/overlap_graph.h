@@ -14,7 +14,7 @@ using OverlapGraph = std::vector<std::vector<std::size_t>>;
 
 OverlapGraph find_overlaps(const ScanGeometry& scans,
                            const std::vector<std::vector<std::size_t>>& samples,
-                           const MatchRule& rule, double min_fraction);
+                           const MatchRule& rule, double min_fraction, unsigned threads = 0);
 
 // The scans in breadth-first order from `anchor`, then any scans the anchor
 // cannot reach (each of their components in turn). Aligning in this order

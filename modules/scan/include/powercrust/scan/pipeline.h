@@ -22,7 +22,7 @@ struct PipelineOptions {
   // read with --ignore-poses): find them first (pose_search.h).
   bool find_poses = false;
   PoseSearchOptions search;
-  RegistrationOptions registration;
+  RegistrationOptions registration;  // its threads also filter the scans side by side
   // Merge leaf in world units; 0 = leaf_factor x the measured sample spacing.
   double voxel_leaf = 0;
   double leaf_factor = 1.5;

@@ -43,6 +43,9 @@ struct PoseSearchOptions {
   // the first 1000; the Buddha's 216-degree scan needed 20000).
   int retry_iterations = 20000;
   double step_tolerance = 10;
+  // Worker threads for the scans' trees and features and the pairs'
+  // verifying ICP (0: all cores). The poses found are the same for any count.
+  unsigned threads = 0;
 };
 
 struct PoseSearchReport {

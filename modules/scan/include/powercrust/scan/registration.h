@@ -64,6 +64,10 @@ struct RegistrationOptions {
   int joint_iterations = 50;  // Joint: at most this many solves
   int normal_neighbours = 16;
   IcpMethod icp_method = IcpMethod::Own;  // see icp.h
+  // Worker threads for the trees, the overlaps, the residuals and the
+  // global step's matching (0: all cores). The pairwise ICP sweep is
+  // Gauss-Seidel, one scan after the other. Same poses for any count.
+  unsigned threads = 0;
 };
 
 struct ScanAlignment {
