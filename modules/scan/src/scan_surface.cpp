@@ -60,13 +60,16 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr float_cloud(const std::vector<Point>& points
 }
 
 // PCA normals (pcl::NormalEstimation over k neighbours) of the listed
-// samples, written into `normals`.
+// samples, written into `normals`. It takes a tree of PCL's own: built
+// only for scans that came without normals (point files; range grids and
+// .ply normals need none).
 void estimate_normals(const std::vector<Point>& points, int neighbours,
                       const pcl::IndicesPtr& wanted, std::vector<Eigen::Vector3d>& normals) {
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
   estimation.setInputCloud(float_cloud(points));
   estimation.setIndices(wanted);
-  estimation.setSearchMethod(pcl::search::KdTree<pcl::PointXYZ>::Ptr(new pcl::search::KdTree<pcl::PointXYZ>));
+  using Tree = pcl::search::KdTree<pcl::PointXYZ>;
+  estimation.setSearchMethod(Tree::Ptr(new Tree));
   estimation.setKSearch(neighbours);
   pcl::PointCloud<pcl::Normal> fitted;  // one per wanted index, in order
   estimation.compute(fitted);
