@@ -48,18 +48,14 @@ void prepare(Workspace& w, const std::vector<Scan>& scans, const PoseSearchOptio
     w.samples.push_back(even_subset(scan.points.size(), o.icp_samples));
   }
   const std::size_t n = scans.size();
-  std::vector<std::optional<ScanSurface>> surfaces(n);
-  for_each_index(n, o.threads, [&](std::size_t s) {
-    surfaces[s].emplace(scans[s].points, ScanSurface::kNormalNeighbours, scans[s].normals);
+  w.surfaces = make_each(n, o.threads, [&](std::size_t s) {
+    return ScanSurface(scans[s].points, ScanSurface::kNormalNeighbours, scans[s].normals);
   });
-  for (auto& s : surfaces) w.surfaces.push_back(std::move(*s));
   w.spacing = median_sample_spacing(w.surfaces);
   w.voxel = feature_voxel(scans, w.spacing, o.coarse.feature_points);
-  std::vector<std::optional<ScanFeatures>> features(n);
-  for_each_index(n, o.threads, [&](std::size_t s) {
-    features[s].emplace(scans[s].points, w.voxel, o.coarse);
+  w.features = make_each(n, o.threads, [&](std::size_t s) {
+    return ScanFeatures(scans[s].points, w.voxel, o.coarse);
   });
-  for (auto& f : features) w.features.push_back(std::move(*f));
   report(progress, Stage::PoseSearch, std::min(n, total - 1), total);
 }
 

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <optional>
 
 #include "powercrust/scan/icp.h"
 #include "powercrust/scan/joint_alignment.h"
@@ -49,11 +48,9 @@ void build_surfaces(Workspace& w, const std::vector<Scan>& scans, const Registra
     // A different offset: the residual is not measured on the ICP's own samples.
     w.residual_samples.push_back(even_subset(n, o.residual_samples, 1));
   }
-  std::vector<std::optional<ScanSurface>> surfaces(scans.size());
-  for_each_index(scans.size(), o.threads, [&](std::size_t s) {
-    surfaces[s].emplace(scans[s].points, o.normal_neighbours, scans[s].normals);
+  w.surfaces = make_each(scans.size(), o.threads, [&](std::size_t s) {
+    return ScanSurface(scans[s].points, o.normal_neighbours, scans[s].normals);
   });
-  for (auto& s : surfaces) w.surfaces.push_back(std::move(*s));
   report(progress, Stage::Surfaces, scans.size(), scans.size());
 }
 
@@ -163,10 +160,10 @@ void refine(Workspace& w, const RegistrationOptions& o, const StageProgress& pro
     report(progress, Stage::Pairwise, 0, w.order.size() - 1);
     icp_sweep(w, progress, Stage::Pairwise);
   }
-  if (o.global == GlobalMethod::None) return;
-  const bool joint = o.global == GlobalMethod::Joint || o.global == GlobalMethod::Auto;
-  if (!joint && o.global_rounds < 1) return;
-  r.global = o.global == GlobalMethod::Auto ? GlobalMethod::Joint : o.global;
+  const GlobalMethod method = o.global == GlobalMethod::Auto ? GlobalMethod::Joint : o.global;
+  if (method == GlobalMethod::None) return;
+  if (method != GlobalMethod::Joint && o.global_rounds < 1) return;
+  r.global = method;
   StageTimer timer(r.stage_seconds[int(Stage::Global)]);
   const int steps = r.global == GlobalMethod::Joint ? o.joint_iterations : o.global_rounds;
   report(progress, Stage::Global, 0, std::size_t(steps));

@@ -7,7 +7,9 @@
 // any thread count. Progress is reported by the caller, between loops, on
 // its own thread.
 #include <cstddef>
+#include <optional>
 #include <utility>
+#include <vector>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/parallel_for.h>
@@ -29,6 +31,19 @@ void for_each_index(std::size_t n, unsigned threads, Body&& body) {
   (void)threads;
   for (std::size_t i = 0; i < n; ++i) body(i);
 #endif
+}
+
+// {make(0), ..., make(n - 1)}, made side by side (for objects without a
+// default constructor, such as a scan's tree or features).
+template <class Make>
+auto make_each(std::size_t n, unsigned threads, Make&& make) {
+  using T = decltype(make(std::size_t(0)));
+  std::vector<std::optional<T>> made(n);
+  for_each_index(n, threads, [&](std::size_t i) { made[i].emplace(make(i)); });
+  std::vector<T> out;
+  out.reserve(n);
+  for (auto& m : made) out.push_back(std::move(*m));
+  return out;
 }
 
 // For i in [0, n): first(i) one at a time and in order (a step that shares
