@@ -44,6 +44,7 @@ std::string noise(const Result& r) {
       .count("outliers_removed", r.stats.outliers_removed)
       .count("samples_smoothed", r.stats.samples_smoothed)
       .real("mean_smoothing_shift", r.stats.mean_smoothing_shift)
+      .count("edge_samples_added", r.stats.edge_samples_added)
       .real("estimate_seconds", r.stats.noise_estimate_seconds)
       .str();
 }

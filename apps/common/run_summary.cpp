@@ -79,8 +79,9 @@ std::vector<std::string> practical_part_report(const Result& r) {
     lines.push_back(line("outliers          %zu samples removed", s.outliers_removed));
   if (o.smoothing_neighbors > 0) {
     char text[160];
-    std::snprintf(text, sizeof text, "smoothing         %zu samples moved, %.3g on average",
-                  s.samples_smoothed, s.mean_smoothing_shift);
+    std::snprintf(text, sizeof text,
+                  "smoothing         %zu samples moved, %.3g on average; %zu added on sharp edges",
+                  s.samples_smoothed, s.mean_smoothing_shift, s.edge_samples_added);
     lines.push_back(text);
   }
   if (o.noise_lambda > 0)

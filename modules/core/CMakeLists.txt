@@ -5,6 +5,7 @@ powercrust_module_library(core
   src/outlier_removal.cpp
   src/noise_smoothing.cpp
   src/edge_sides.cpp
+  src/edge_samples.cpp
   src/noise_estimate.cpp
   src/nearest_samples.cpp
   src/local_quadric.cpp

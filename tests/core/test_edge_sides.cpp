@@ -205,5 +205,39 @@ TEST(EdgeSides, OrientedNormalsKeepTheFacesOfAThinnerPartApart) {
   EXPECT_EQ(unoriented, without);
 }
 
+// Where random samples leave a strip along an edge, the crust cuts the
+// edge off there; the smoothing's last round also proposes points where
+// the faces' planes meet (edge_samples.h). On a noisy cube they must line
+// the edges closely and all along, and stay on them.
+TEST(EdgeSamples, TheSmoothingLinesANoisyCubesEdgesWithPoints) {
+  NoisyCube c = noisy_cube(31);
+  const double spacing = c.clean.spacing();
+  std::vector<Point> added;
+  internal::smooth_samples(c.samples, kNeighbours, 2, {}, [](double) {}, {}, &added);
+  std::size_t off = 0, far_off = 0;
+  for (const Point& q : added) {
+    // The distance to the cube's edges: from the two coordinates nearest +-1.
+    Point a = q.cwiseAbs();
+    std::sort(a.data(), a.data() + 3);
+    const double to_edge = std::hypot(a[1] - 1.0, a[2] - 1.0);
+    off += to_edge > 0.5 * spacing;
+    far_off += to_edge > 1.5 * spacing;
+  }
+  // Every true edge point's nearest added point, by brute force (few).
+  std::size_t covered = 0;
+  for (const Point& e : c.clean.edge_points) {
+    double best = INFINITY;
+    for (const Point& q : added) best = std::min(best, (q - e).norm());
+    covered += best <= spacing;
+  }
+  const double share = double(covered) / double(c.clean.edge_points.size());
+  std::printf("  noisy cube 20k, smoothed: %zu edge points added, %zu more than 0.5 spacings "
+              "from an edge (%zu more than 1.5); %.1f%% of the edges within a spacing of one\n",
+              added.size(), off, far_off, 100 * share);
+  EXPECT_GT(share, 0.8);
+  EXPECT_LT(double(off), 0.05 * double(added.size()));
+  EXPECT_LT(double(far_off), 0.01 * double(added.size()));
+}
+
 }  // namespace
 }  // namespace powercrust::test

@@ -9,10 +9,6 @@
 namespace powercrust::internal {
 namespace {
 
-// Faces meeting at more than 30 degrees count as two sides; a smooth
-// surface turns by less than that across a neighbourhood of 100 samples
-// unless it is sampled far too sparsely for its curvature.
-const double kSideCos = std::cos(30.0 * M_PI / 180.0);
 // The bilateral weight of a neighbour's normal falls off over the same
 // angle. Measured on a 20k cube under noise of 0.2% of the diagonal
 // (test_edge_sides.cpp): of the samples within 1.5 spacings of an edge,

@@ -123,10 +123,14 @@ std::vector<std::vector<Index>> first_round_nearest(const NearestSamples& tree,
 void smooth(PreparedSamples& prepared, const Options& o,
             std::vector<std::vector<Index>> first_nearest, std::vector<Point> oriented,
             Statistics& stats, const std::function<void(double)>& fraction) {
+  std::vector<Point> edge_points;
   stats.mean_smoothing_shift =
       smooth_samples(prepared.samples, o.smoothing_neighbors, o.smoothing_rounds,
-                     std::move(first_nearest), fraction, std::move(oriented));
+                     std::move(first_nearest), fraction, std::move(oriented), &edge_points);
   stats.samples_smoothed = prepared.samples.size();
+  stats.edge_samples_added = edge_points.size();
+  // They stand for no input point: input_to_sample does not reach them.
+  prepared.samples.insert(prepared.samples.end(), edge_points.begin(), edge_points.end());
   PreparedSamples merged;
   merge_duplicates(prepared.samples, merged);
   compose(prepared.input_to_sample, merged.input_to_sample);

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
+#include <optional>
 
+#include "internal/edge_samples.h"
 #include "internal/edge_sides.h"
 #include "internal/local_quadric.h"
 #include "internal/nearest_samples.h"
@@ -113,6 +116,24 @@ Point smoothed(const std::vector<Point>& samples, const std::vector<Index>& near
   return (onto - p).norm() > kOutlierResiduals * all.rms_residual ? onto : p;
 }
 
+// The edge points of the samples whose edge ran out (edge_samples.h),
+// looked for again among kCornerNeighbours times as many neighbours.
+void look_wider_at_corners(const std::vector<Point>& samples, const std::vector<Index>& order,
+                           unsigned neighbors, const std::vector<Point>& normals,
+                           const std::vector<Point>& oriented,
+                           const std::vector<std::uint8_t>& runs_out,
+                           std::vector<std::optional<EdgeProposal>>& candidates) {
+  std::vector<Index> ends;
+  for (Index i : order)
+    if (runs_out[i]) ends.push_back(i);
+  if (ends.empty()) return;
+  const NearestSamples tree(samples, order);
+  parallel_range(0, ends.size(), [&](std::size_t k) {
+    const Index i = ends[k];
+    candidates[i] = edge_point(samples, tree.of(i, kCornerNeighbours * neighbors), normals, oriented);
+  });
+}
+
 }  // namespace
 
 // Jet smoothing at degree 2 (as CGAL::jet_smooth_point_set), on all
@@ -129,7 +150,8 @@ Point smoothed(const std::vector<Point>& samples, const std::vector<Index>& near
 // count.
 double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned rounds,
                       std::vector<std::vector<Index>> first_nearest,
-                      const std::function<void(double)>& fraction, std::vector<Point> oriented) {
+                      const std::function<void(double)>& fraction, std::vector<Point> oriented,
+                      std::vector<Point>* edge_points) {
   // A degree-2 fit has six coefficients: fewer samples fit nothing.
   if (samples.size() <= std::max(neighbors, 6u)) return 0.0;
   const std::size_t n = samples.size();
@@ -142,6 +164,8 @@ double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned 
   // The samples move by a fraction of their spacing: one order serves
   // every round's queries and its tree (nearest_samples.h).
   const std::vector<Index> order = spatial_order(samples);
+  // The last round's jets, which the samples end on, say where the edges are.
+  std::vector<std::optional<EdgeProposal>> edge_candidates(edge_points ? n : 0);
   for (unsigned round = 0; round < rounds; ++round) {
     const double from = double(round) / rounds, mid = (round + 0.5) / rounds,
                  to = double(round + 1) / rounds;
@@ -153,11 +177,21 @@ double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned 
     }
     edge_normals(samples, nearest, order, neighbors, mid, fraction, normals);
     if (round == 0) oriented = facing_normals(std::move(oriented), nearest);
+    const bool edges = edge_points && round + 1 == rounds;
+    std::vector<std::uint8_t> runs_out(edges ? n : 0, 0);
     parallel_blocks(n, kSmoothingBlock, mid, to, fraction, [&](std::size_t j) {
-      next[order[j]] = smoothed(samples, nearest[order[j]], normals, oriented);
+      const Index i = order[j];
+      next[i] = smoothed(samples, nearest[i], normals, oriented);
+      if (!edges) return;
+      bool out = false;
+      edge_candidates[i] = edge_point(samples, nearest[i], normals, oriented, &out);
+      runs_out[i] = out;
     });
+    if (edges) look_wider_at_corners(samples, order, neighbors, normals, oriented, runs_out,
+                                     edge_candidates);
     samples.swap(next);
   }
+  if (edge_points) *edge_points = spaced_edge_points(samples, nearest, edge_candidates);
   double shift = 0;
   for (std::size_t i = 0; i < n; ++i) shift += (samples[i] - original[i]).norm();
   return shift / double(n);

@@ -13,7 +13,8 @@ py::dict ResultObject::stats() const {
 #define POWERCRUST_STAT(name) d[#name] = s.name;
   POWERCRUST_STAT(input_points) POWERCRUST_STAT(samples) POWERCRUST_STAT(duplicates_merged)
   POWERCRUST_STAT(outliers_removed) POWERCRUST_STAT(samples_smoothed)
-  POWERCRUST_STAT(mean_smoothing_shift) POWERCRUST_STAT(noise_estimate_seconds)
+  POWERCRUST_STAT(mean_smoothing_shift) POWERCRUST_STAT(edge_samples_added)
+  POWERCRUST_STAT(noise_estimate_seconds)
   POWERCRUST_STAT(delaunay_cells) POWERCRUST_STAT(poles)
   POWERCRUST_STAT(hidden_poles) POWERCRUST_STAT(inner_poles) POWERCRUST_STAT(outer_poles)
   POWERCRUST_STAT(power_cells) POWERCRUST_STAT(poles_discarded_noise)

@@ -89,8 +89,14 @@ struct Options {
   // CGAL::jet_smooth_point_set, but fitted to one face where normals
   // sharpened by bilateral filtering part by more than 30 degrees: a noisy
   // cube keeps its edges; noise_smoothing.cpp, edge_sides.cpp, on all
-  // cores), smoothing_rounds times. Not for clean data, where it only
-  // blurs. 0 = off; else 6 to 1000 and 1 to 20 rounds.
+  // cores), smoothing_rounds times. The last round also adds a sample
+  // every half spacing where the planes of two faces meet (three at a
+  // corner), up to two spacings from a sample (edge_samples.cpp): random
+  // samples leave strips along an edge where the crust cuts it off
+  // (measured, 20k cube and cylinder on a cube under noise of 0.2% of the
+  // diagonal, 3 draws: Hausdorff distance 0.88-1.22% of the diagonal
+  // without, 0.69-1.03% with; the rest is at the corners). Not for clean
+  // data, where it only blurs. 0 = off; else 6 to 1000 and 1 to 20 rounds.
   unsigned smoothing_neighbors = 0;
   unsigned smoothing_rounds = 2;
 

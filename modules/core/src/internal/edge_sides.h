@@ -11,11 +11,17 @@
 // resampling", 2013), so that across an edge they part into the faces'
 // normals instead of turning gradually. The two faces of a thin part have
 // parallel normals; they are told apart by height along the normal.
+#include <cmath>
 #include <vector>
 
 #include "powercrust/result.h"
 
 namespace powercrust::internal {
+
+// Faces meeting at more than 30 degrees count as two sides; a smooth
+// surface turns by less than that across a neighbourhood of 100 samples
+// unless it is sampled far too sparsely for its curvature.
+inline const double kSideCos = std::cos(30.0 * M_PI / 180.0);
 
 // The unit normal, unoriented, of the least-squares plane through the first
 // `count` entries of nearest (sample i and its neighbours, nearest first).

@@ -30,10 +30,12 @@ std::vector<std::uint8_t> find_outlier_samples(const std::vector<Point>& samples
 // the mean distance a sample moved. `oriented`, when not empty, holds each
 // sample's oriented input normal (zero: unknown); when neighbours agree on
 // their side, each jet is also fitted to the neighbours facing its way
-// (edge_sides.h same_facing).
+// (edge_sides.h same_facing). `edge_points`, when given, receives the
+// points on the samples' sharp edges and corners that edge_samples.h
+// adds, spaced half a spacing apart.
 double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned rounds,
                       std::vector<std::vector<Index>> first_nearest,
                       const std::function<void(double)>& fraction,
-                      std::vector<Point> oriented = {});
+                      std::vector<Point> oriented = {}, std::vector<Point>* edge_points = nullptr);
 
 }  // namespace powercrust::internal

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Samples added on the sharp edges and corners of smoothed samples (after
+// the last smoothing round, noise_smoothing.cpp). Random samples leave
+// strips along an edge where the nearest sample stands a spacing or more
+// from it, and there the crust cuts the edge off; the faces on either side
+// still say where they meet. As in the edge-aware resampling of Huang et
+// al. ("Edge-aware point set resampling", 2013), which inserts points up
+// to the edges once the faces are denoised, each sample near an edge
+// proposes the point where the planes of its neighbours' sides
+// (edge_sides.h) meet: two at an edge, three at a corner; those half a
+// spacing apart are kept.
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "powercrust/result.h"
+
+namespace powercrust::internal {
+
+// The point on the sharp edge or corner next to sample nearest[0] where
+// the planes fitted to the sides of its neighbours meet, when there is
+// one within two of its spacings.
+// `normals`: the sharpened normals of edge_sides.h; `oriented`: as for
+// same_facing, or empty.
+struct EdgeProposal {
+  Point point;
+  bool corner = false;  // where three sides meet
+  std::array<Point, 3> edges{};  // at a corner, the unit directions of its edges
+};
+std::optional<EdgeProposal> edge_point(const std::vector<Point>& samples,
+                                       const std::vector<Index>& nearest,
+                                       const std::vector<Point>& normals,
+                                       const std::vector<Point>& oriented,
+                                       bool* runs_out = nullptr);
+// With runs_out, *runs_out says whether an edge was found that stops
+// short of the point, as next to a corner whose third face has too few
+// samples among `nearest`: worth another look with more neighbours
+// (kCornerNeighbours times as many).
+constexpr unsigned kCornerNeighbours = 3;
+
+// The proposals (candidates[i], from sample i with neighbours nearest[i])
+// that keep kSampleGap of a spacing from the samples and, corners first and
+// then in the order of i, half a spacing from each other.
+std::vector<Point> spaced_edge_points(const std::vector<Point>& samples,
+                                      const std::vector<std::vector<Index>>& nearest,
+                                      const std::vector<std::optional<EdgeProposal>>& candidates);
+
+}  // namespace powercrust::internal
