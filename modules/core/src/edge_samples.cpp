@@ -67,12 +67,13 @@ double spacing(const std::vector<Point>& samples, const std::vector<Index>& near
   return m > 1 ? sum / double(m - 1) : 0.0;
 }
 
-// The side of the first entry of `rest` (taken as its seed) among `rest`,
-// on its own sheet and, with oriented normals, facing its way.
-std::vector<Index> side_of_first(const std::vector<Point>& samples, const std::vector<Index>& rest,
+// The part of `group` (same_side of its first entry, the seed) on the
+// seed's own sheet and, with oriented normals, facing its way.
+std::vector<Index> side_of_first(const std::vector<Point>& samples, std::vector<Index> group,
                                  const std::vector<Point>& normals,
                                  const std::vector<Point>& oriented) {
-  std::vector<Index> side = same_sheet(samples, same_side(rest, normals), normals[rest[0]]);
+  const Point seed_normal = normals[group[0]];
+  std::vector<Index> side = same_sheet(samples, std::move(group), seed_normal);
   if (!oriented.empty()) side = same_facing(std::move(side), oriented);
   return side;
 }
@@ -212,8 +213,9 @@ Sides sides_of(const std::vector<Point>& samples, const std::vector<Index>& near
   };
   while (found.faces.size() < 3 && rest.size() >= fewest()) {
     std::rotate(rest.begin(), rest.begin() + largest_group(rest, normals), rest.end());
-    std::vector<Index> side = side_of_first(samples, rest, normals, oriented);
-    rest = without(rest, same_side(rest, normals));
+    std::vector<Index> group = same_side(rest, normals);
+    rest = without(rest, group);
+    std::vector<Index> side = side_of_first(samples, std::move(group), normals, oriented);
     if (side.size() < fewest()) break;
     LocalQuadric face = face_fit(samples, side);
     if (!face.valid || !std::all_of(found.faces.begin(), found.faces.end(),
