@@ -239,5 +239,34 @@ TEST(EdgeSamples, TheSmoothingLinesANoisyCubesEdgesWithPoints) {
   EXPECT_LT(double(far_off), 0.01 * double(added.size()));
 }
 
+// Noise of about a spacing leaves samples smoothed onto one face beyond
+// the plane of the other, past the edge, where the crust then bulges; the
+// smoothing moves them back onto the edge (edge_samples.h within_edges).
+// Measured on a 20k cube under noise of 1% of the diagonal: samples past
+// both faces of an edge by more than half a spacing.
+TEST(EdgeSides, TheSmoothingLeavesNoSamplesPastANoisyCubesEdges) {
+  const SharpShape clean = sampled_cube(20000, 41);
+  const double spacing = clean.spacing();
+  std::vector<Point> samples = with_noise(clean.samples, 0.01 * 2 * std::sqrt(3.0), 0.0, 42);
+  const auto past_edges = [&](const std::vector<Point>& points, double by) {
+    std::size_t count = 0;
+    for (const Point& q : points) {
+      Point a = q.cwiseAbs();
+      std::sort(a.data(), a.data() + 3);
+      count += std::min(a[1], a[2]) > 1.0 && std::hypot(a[1] - 1.0, a[2] - 1.0) > by;
+    }
+    return count;
+  };
+  const std::size_t before = past_edges(samples, 0.5 * spacing);
+  internal::smooth_samples(samples, kNeighbours, 2, {}, [](double) {});
+  const std::size_t after = past_edges(samples, 0.5 * spacing),
+                    far = past_edges(samples, 1.0 * spacing);
+  std::printf("  noisy cube 20k, noise 1%% of the diagonal: %zu samples more than 0.5 spacings "
+              "past an edge before the smoothing, %zu after (%zu more than 1)\n",
+              before, after, far);
+  EXPECT_LT(after, before / 10);
+  EXPECT_EQ(far, 0u);
+}
+
 }  // namespace
 }  // namespace powercrust::test

@@ -168,6 +168,44 @@ LocalQuadric face_fit(const std::vector<Point>& samples, const std::vector<Index
   return trimmed.valid ? trimmed : first;
 }
 
+// The plane through `side` across the mean of its members' normals
+// (sharpened, edge_sides.h), through their mean after dropping those
+// kTrimResiduals RMS heights off it.
+LocalQuadric normal_plane(const std::vector<Point>& samples, const std::vector<Index>& side,
+                          const std::vector<Point>& normals) {
+  LocalQuadric q;
+  if (side.size() < kFewestOnPlane) return q;
+  Point n = Point::Zero();
+  const Point& first = normals[side[0]];
+  for (Index j : side) n += first.dot(normals[j]) < 0 ? Point(-normals[j]) : normals[j];
+  if (!(n.norm() > 0)) return q;
+  n.normalize();
+  const auto centre_of = [&](const std::vector<Index>& members) {
+    Point c = Point::Zero();
+    for (Index j : members) c += samples[j];
+    return Point(c / double(members.size()));
+  };
+  q.centre = centre_of(side);
+  double sum = 0;
+  for (Index j : side) sum += std::pow((samples[j] - q.centre).dot(n), 2);
+  q.rms_residual = std::sqrt(sum / double(side.size()));
+  std::vector<Index> kept;
+  for (Index j : side)
+    if (std::abs((samples[j] - q.centre).dot(n)) <= kTrimResiduals * q.rms_residual)
+      kept.push_back(j);
+  if (kept.size() >= kFewestOnPlane) q.centre = centre_of(kept);
+  const Point helper = std::abs(n.x()) < 0.9 ? Point::UnitX() : Point::UnitY();
+  const Point u = n.cross(helper).normalized();
+  q.frame.col(0) = n;
+  q.frame.col(1) = u;
+  q.frame.col(2) = n.cross(u);
+  double spread = 0;
+  for (Index j : side) spread += (samples[j] - q.centre).squaredNorm();
+  q.scale = std::sqrt(spread / double(side.size()));
+  q.valid = q.scale > 0;
+  return q;
+}
+
 bool apart(const LocalQuadric& a, const LocalQuadric& b) {
   return std::abs(a.frame.col(0).dot(b.frame.col(0))) < kSideCos;
 }
@@ -202,8 +240,14 @@ struct Sides {
   std::vector<std::vector<Index>> members;
   std::vector<LocalQuadric> faces;
 };
+// How a side's face is fitted: by a trimmed least-squares plane through
+// its samples (face_fit), or across its members' sharpened normals
+// (normal_plane).
+enum class FacePlanes { Fitted, ByNormals };
+
 Sides sides_of(const std::vector<Point>& samples, const std::vector<Index>& nearest,
-               const std::vector<Point>& normals, const std::vector<Point>& oriented) {
+               const std::vector<Point>& normals, const std::vector<Point>& oriented,
+               FacePlanes planes) {
   Sides found;
   std::vector<Index> rest = nearest;
   // Largest first: a side seeded by a sample right at the edge, with a
@@ -217,7 +261,8 @@ Sides sides_of(const std::vector<Point>& samples, const std::vector<Index>& near
     rest = without(rest, group);
     std::vector<Index> side = side_of_first(samples, std::move(group), normals, oriented);
     if (side.size() < fewest()) break;
-    LocalQuadric face = face_fit(samples, side);
+    LocalQuadric face = planes == FacePlanes::Fitted ? face_fit(samples, side)
+                                                     : normal_plane(samples, side, normals);
     if (!face.valid || !std::all_of(found.faces.begin(), found.faces.end(),
                                     [&](const LocalQuadric& q) { return apart(q, face); }))
       continue;
@@ -234,6 +279,16 @@ Sides sides_of(const std::vector<Point>& samples, const std::vector<Index>& near
     found.faces.pop_back();
   }
   return found;
+}
+
+// Most samples lie on one face: too few neighbours turn away for a second
+// side, and the search for sides is not worth its k^2 comparisons.
+bool turns_away(const std::vector<Index>& nearest, const std::vector<Point>& normals) {
+  const Point& own = normals[nearest[0]];
+  const auto turned = std::count_if(nearest.begin(), nearest.end(), [&](Index j) {
+    return std::abs(own.dot(normals[j])) < kSideCos;
+  });
+  return std::size_t(turned) >= kFewestOnCornerSide;
 }
 
 // The points of `proposed` (point, least distance to keep), in order,
@@ -277,14 +332,8 @@ std::optional<EdgeProposal> edge_point(const std::vector<Point>& samples,
                                        const std::vector<Point>& normals,
                                        const std::vector<Point>& oriented, bool* runs_out) {
   if (runs_out) *runs_out = false;
-  // Most samples lie on one face: too few neighbours turn away for a
-  // second side, and the search for sides is not worth its k^2 comparisons.
-  const Point& own = normals[nearest[0]];
-  const auto turned = std::count_if(nearest.begin(), nearest.end(), [&](Index j) {
-    return std::abs(own.dot(normals[j])) < kSideCos;
-  });
-  if (std::size_t(turned) < kFewestOnCornerSide) return std::nullopt;
-  const Sides found = sides_of(samples, nearest, normals, oriented);
+  if (!turns_away(nearest, normals)) return std::nullopt;
+  const Sides found = sides_of(samples, nearest, normals, oriented, FacePlanes::Fitted);
   const auto& faces = found.faces;
   if (faces.size() < 2) return std::nullopt;
   const Point& p = samples[nearest[0]];
@@ -306,6 +355,42 @@ std::optional<EdgeProposal> edge_point(const std::vector<Point>& samples,
   EdgeProposal proposal{*meeting, faces.size() == 3, {}};
   if (proposal.corner) proposal.edges = corner_edges(samples, found.members, faces, *meeting);
   return proposal;
+}
+
+Point within_edges(const std::vector<Point>& samples, const std::vector<Index>& nearest,
+                   const std::vector<Point>& normals, const std::vector<Point>& oriented,
+                   const Point& q) {
+  if (!turns_away(nearest, normals)) return q;
+  const Sides found = sides_of(samples, nearest, normals, oriented, FacePlanes::ByNormals);
+  const std::size_t count = found.faces.size();
+  if (count < 2) return q;
+  std::vector<LocalQuadric> onto;
+  bool beyond = false;
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto& members = found.members[k];
+    const LocalQuadric& face = found.faces[k];
+    if (std::find(members.begin(), members.end(), nearest[0]) != members.end()) {
+      onto.push_back(face);
+      continue;
+    }
+    // Up is away from the other sides' samples: at a convex edge and at a
+    // concave one alike, the surface next to the edge lies on or below
+    // every face's plane.
+    const Point n = face.frame.col(0);
+    double others = 0;
+    for (std::size_t m = 0; m < count; ++m)
+      if (m != k)
+        for (Index j : found.members[m]) others += (samples[j] - face.centre).dot(n);
+    const double height = (q - face.centre).dot(n);
+    if ((others < 0 ? height : -height) > 0) {
+      onto.push_back(face);
+      beyond = true;
+    }
+  }
+  if (!beyond) return q;
+  const std::optional<Point> meeting = meeting_point(onto, q, found.faces[0].scale);
+  if (!meeting || (*meeting - q).norm() > kEdgeReach * spacing(samples, nearest)) return q;
+  return *meeting;
 }
 
 std::vector<Point> spaced_edge_points(const std::vector<Point>& samples,

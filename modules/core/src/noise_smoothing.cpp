@@ -34,23 +34,39 @@ constexpr std::size_t kLevelProbes = 4000;
 // normals turned by noise and the Hausdorff distance rose from 0.8% to 2.1%
 // of the diagonal; with 48 they kept 99.5%, while the cube's samples next
 // to its edges still lost those of the other face.
-unsigned normal_neighbours(const std::vector<Point>& samples,
-                           const std::vector<std::vector<Index>>& nearest, unsigned most) {
+unsigned normal_neighbours(double level, unsigned most) {
+  const double fewest = std::min(24u, most);
+  return static_cast<unsigned>(std::lround(std::clamp(48.0 * level, fewest, double(most))));
+}
+
+// The samples' noise level (noise_estimate.h), on kLevelProbes of them.
+double probed_level(const std::vector<Point>& samples,
+                    const std::vector<std::vector<Index>>& nearest) {
   const std::size_t stride = (samples.size() + kLevelProbes - 1) / kLevelProbes;
   std::vector<double> ratios;
   for (std::size_t i = 0; i < samples.size(); i += stride)
     ratios.push_back(noise_ratio(samples, nearest[i]));
-  const double fewest = std::min(24u, most);
-  const double count = std::clamp(48.0 * median(std::move(ratios)), fewest, double(most));
-  return static_cast<unsigned>(std::lround(count));
+  return median(std::move(ratios));
 }
+
+// From this noise level of the input on, each smoothing round also moves
+// the samples that end beyond the plane of another side of an edge back
+// onto the edge (edge_samples.h within_edges). Noise of about a spacing
+// leaves them a spacing past the edge, and the crust bulges there; the
+// faces' planes, taken across the sharpened normals, are off by less.
+// At lower noise the samples stay within a fraction of a spacing of their
+// faces and the planes' own error is the larger. Measured on 20k cubes and
+// cylinders on cubes, 3 seeds each: under noise of 1% of the diagonal
+// (level 0.96-1.02) the Hausdorff distance to the true surface fell from
+// 2.4-3.04% of the diagonal to 1.6-2.3%; under 0.2% (level 0.39-0.45) it
+// rose from at most 1.03% to 1.44%.
+constexpr double kHoldingLevel = 0.7;
 
 // The sharpened normals of edge_sides.h for every sample, at progress `at`.
 void edge_normals(const std::vector<Point>& samples, const std::vector<std::vector<Index>>& nearest,
-                  const std::vector<Index>& order, unsigned neighbors, double at,
+                  const std::vector<Index>& order, unsigned count, double at,
                   const std::function<void(double)>& fraction, std::vector<Point>& normals) {
   const std::size_t n = samples.size();
-  const unsigned count = normal_neighbours(samples, nearest, neighbors);
   normals.resize(n);
   parallel_blocks(n, kSmoothingBlock, at, at, fraction, [&](std::size_t j) {
     normals[order[j]] = principal_normal(samples, nearest[order[j]], count);
@@ -166,6 +182,7 @@ double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned 
   const std::vector<Index> order = spatial_order(samples);
   // The last round's jets, which the samples end on, say where the edges are.
   std::vector<std::optional<EdgeProposal>> edge_candidates(edge_points ? n : 0);
+  bool holding = false;
   for (unsigned round = 0; round < rounds; ++round) {
     const double from = double(round) / rounds, mid = (round + 0.5) / rounds,
                  to = double(round + 1) / rounds;
@@ -175,13 +192,17 @@ double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned 
         nearest[order[j]] = tree.of(order[j], neighbors);
       });
     }
-    edge_normals(samples, nearest, order, neighbors, mid, fraction, normals);
+    const double level = probed_level(samples, nearest);
+    if (round == 0) holding = level >= kHoldingLevel;
+    edge_normals(samples, nearest, order, normal_neighbours(level, neighbors), mid, fraction,
+                 normals);
     if (round == 0) oriented = facing_normals(std::move(oriented), nearest);
     const bool edges = edge_points && round + 1 == rounds;
     std::vector<std::uint8_t> runs_out(edges ? n : 0, 0);
     parallel_blocks(n, kSmoothingBlock, mid, to, fraction, [&](std::size_t j) {
       const Index i = order[j];
       next[i] = smoothed(samples, nearest[i], normals, oriented);
+      if (holding) next[i] = within_edges(samples, nearest[i], normals, oriented, next[i]);
       if (!edges) return;
       bool out = false;
       edge_candidates[i] = edge_point(samples, nearest[i], normals, oriented, &out);

@@ -95,8 +95,12 @@ struct Options {
   // samples leave strips along an edge where the crust cuts it off
   // (measured, 20k cube and cylinder on a cube under noise of 0.2% of the
   // diagonal, 3 draws: Hausdorff distance 0.88-1.22% of the diagonal
-  // without, 0.69-1.03% with; the rest is at the corners). Not for clean
-  // data, where it only blurs. 0 = off; else 6 to 1000 and 1 to 20 rounds.
+  // without, 0.69-1.03% with; the rest is at the corners). Where the
+  // input's noise is about a spacing (level 0.7 or more, noise_estimate.h),
+  // each round also moves the samples it left past an edge back onto it
+  // (under noise of 1% of the diagonal: 2.4-3.04% -> 1.6-2.3%). Not for
+  // clean data, where it only blurs. 0 = off; else 6 to 1000 and 1 to 20
+  // rounds.
   unsigned smoothing_neighbors = 0;
   unsigned smoothing_rounds = 2;
 

@@ -39,6 +39,15 @@ std::optional<EdgeProposal> edge_point(const std::vector<Point>& samples,
 // (kCornerNeighbours times as many).
 constexpr unsigned kCornerNeighbours = 3;
 
+// q, where the smoothing moved sample nearest[0], moved onto the edge or
+// corner when it lies beyond the plane of a side of its neighbours other
+// than its own: past the edge. The planes here are taken across the
+// sides' sharpened normals: under noise of about a spacing, planes fitted
+// to a side's positions next to the edge turn towards the other face.
+Point within_edges(const std::vector<Point>& samples, const std::vector<Index>& nearest,
+                   const std::vector<Point>& normals, const std::vector<Point>& oriented,
+                   const Point& q);
+
 // The proposals (candidates[i], from sample i with neighbours nearest[i])
 // that keep kSampleGap of a spacing from the samples and, corners first and
 // then in the order of i, half a spacing from each other.

@@ -32,7 +32,9 @@ std::vector<std::uint8_t> find_outlier_samples(const std::vector<Point>& samples
 // their side, each jet is also fitted to the neighbours facing its way
 // (edge_sides.h same_facing). `edge_points`, when given, receives the
 // points on the samples' sharp edges and corners that edge_samples.h
-// adds, spaced half a spacing apart.
+// adds, spaced half a spacing apart. On input whose noise level is about
+// a spacing, each round also moves the samples it left past a sharp edge
+// back onto the edge (edge_samples.h within_edges).
 double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned rounds,
                       std::vector<std::vector<Index>> first_nearest,
                       const std::function<void(double)>& fraction,
