@@ -244,7 +244,7 @@ TEST(EdgeSamples, TheSmoothingLinesANoisyCubesEdgesWithPoints) {
 // smoothing moves them back onto the edge (edge_samples.h within_edges).
 // Measured on a 20k cube under noise of 1% of the diagonal: samples past
 // both faces of an edge by more than half a spacing.
-TEST(EdgeSides, TheSmoothingLeavesNoSamplesPastANoisyCubesEdges) {
+TEST(EdgeSides, TheSmoothingMovesSamplesPastANoisyCubesEdgesBackOntoThem) {
   const SharpShape clean = sampled_cube(20000, 41);
   const double spacing = clean.spacing();
   std::vector<Point> samples = with_noise(clean.samples, 0.01 * 2 * std::sqrt(3.0), 0.0, 42);
