@@ -157,7 +157,14 @@ void denoise_samples(PreparedSamples& prepared, const NearestSamples& tree, cons
   std::vector<Index> kept(prepared.samples.size());
   std::iota(kept.begin(), kept.end(), Index{0});
   if (o.outlier_factor > 0) {
-    outlier = find_outlier_samples(prepared.samples, tree, o.outlier_factor, part(0.0, split));
+    // Only on samples clean enough for no skinnyness test (noise level
+    // below 0.1): smoothing moves such samples itself, and on noisier
+    // samples the planes of locally clean patches mislead (Berger lord_quas,
+    // level 0.23: 31 more samples flagged and a handle, genus 0 -> 1).
+    const bool off_surface = o.smoothing_neighbors == 0 && o.noise_lambda == 0;
+    const double found = off_surface ? 0.5 * split : split;
+    outlier = find_outlier_samples(prepared.samples, tree, o.outlier_factor, part(0.0, found));
+    if (off_surface) flag_off_surface_samples(prepared.samples, tree, outlier, part(found, split));
     kept = drop_outliers(prepared, outlier, stats);
   }
   if (o.smoothing_neighbors > 0) {

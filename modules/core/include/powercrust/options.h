@@ -81,7 +81,11 @@ struct Options {
   // outlier_factor > 0: a sample is dropped when the RMS distance to its 24
   // nearest samples exceeds outlier_factor times the samples' average
   // spacing (CGAL::remove_outliers, CGAL::compute_average_spacing). It finds
-  // points far from every surface; those near one are left to smoothing.
+  // points far from every surface. Without smoothing and the skinnyness test
+  // (clean samples: noise level below 0.1), samples that stand a spacing or
+  // more off a cleanly sampled surface go too: no plane through them holds a
+  // patch of their neighbours (outlier_removal.cpp). On noisier samples
+  // those near a surface are left to smoothing.
   double outlier_factor = 0.0;
   // smoothing_neighbors > 0: each sample is moved onto the degree-2 jet
   // surface fitted to it and those of its smoothing_neighbors - 1 nearest

@@ -22,6 +22,13 @@ std::vector<std::uint8_t> find_outlier_samples(const std::vector<Point>& samples
                                                const NearestSamples& tree, double factor,
                                                const std::function<void(double)>& fraction);
 
+// Adds to `outlier` (flags over `samples`, which the kd-tree `tree` holds)
+// the samples that stand off a cleanly sampled surface: more than a spacing
+// from the jet that fits their nearest samples within a fraction of one.
+void flag_off_surface_samples(const std::vector<Point>& samples, const NearestSamples& tree,
+                              std::vector<std::uint8_t>& outlier,
+                              const std::function<void(double)>& fraction);
+
 // Moves every sample onto the degree-2 jet surface fitted to those of its
 // `neighbors` nearest samples on its own side of any sharp edge
 // (edge_sides.h), `rounds` times. first_nearest, when not empty, holds the

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Outliers a few spacings off a cleanly sampled surface
+// (sample_denoising.h flag_off_surface_samples): their distances to their
+// nearest look like anyone's, so the RMS-distance test keeps them, and the
+// crust spikes out to each. On a clean cube and a cylinder standing on it,
+// with such outliers next to random samples, faces, edges and corners
+// alike, the outliers go and the cube's own samples stay.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "internal/nearest_samples.h"
+#include "internal/sample_denoising.h"
+#include "sharp_shapes.h"
+
+namespace powercrust::test {
+namespace {
+
+// The distance from p to the surface of the cube [-1, 1]^3.
+double to_cube(const Point& p) {
+  const Point outside = (p.cwiseAbs().array() - 1.0).max(0.0).matrix();
+  if (outside.squaredNorm() > 0) return outside.norm();
+  return 1.0 - p.cwiseAbs().maxCoeff();
+}
+
+// The distance from p to the surface of sampled_cylinder_on_cube's solid:
+// the union of the cube and the cylinder of radius 0.5 on z from 1 to 2.
+double to_cylinder_on_cube(const Point& p) {
+  const double r = std::hypot(p.x(), p.y());
+  const double radial = r - 0.5, axial = std::abs(p.z() - 1.5) - 0.5;
+  const double cylinder = std::hypot(std::max(radial, 0.0), std::max(axial, 0.0)) +
+                          std::min(std::max(radial, axial), 0.0);
+  const Point q = p.cwiseAbs() - Point::Ones();
+  const double cube =
+      q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);  // signed, negative inside
+  return std::abs(std::min(cube, cylinder));
+}
+
+struct Flagged {
+  std::size_t outliers = 0, off_by_a_spacing = 0, of_them_flagged = 0, samples_flagged = 0;
+};
+
+// `count` outliers, each 1.5 to 4 spacings from a random sample in a random
+// direction, added to the shape's clean samples, then flagged.
+Flagged flag(const SharpShape& shape, double (*distance)(const Point&), std::size_t count,
+             unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<std::size_t> pick(0, shape.samples.size() - 1);
+  std::uniform_real_distribution<double> length(1.5 * shape.spacing(), 4.0 * shape.spacing());
+  std::normal_distribution<double> g;
+  std::vector<Point> samples = shape.samples;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Point direction = Point(g(rng), g(rng), g(rng)).normalized();
+    samples.push_back(shape.samples[pick(rng)] + length(rng) * direction);
+  }
+  const internal::NearestSamples tree(samples);
+  std::vector<std::uint8_t> outlier(samples.size(), 0);
+  internal::flag_off_surface_samples(samples, tree, outlier, [](double) {});
+  Flagged f;
+  f.outliers = count;
+  for (std::size_t i = 0; i < shape.samples.size(); ++i) f.samples_flagged += outlier[i];
+  for (std::size_t i = shape.samples.size(); i < samples.size(); ++i) {
+    const double d = distance(samples[i]) / shape.spacing();
+    if (d < 1.0) continue;  // landed next to the surface
+    ++f.off_by_a_spacing;
+    f.of_them_flagged += outlier[i];
+  }
+  return f;
+}
+
+void expect_found(const char* name, const Flagged& f) {
+  std::printf("  %s: %zu outliers, %zu of them a spacing or more off the surface, %zu of those "
+              "flagged; samples of the surface flagged: %zu\n",
+              name, f.outliers, f.off_by_a_spacing, f.of_them_flagged, f.samples_flagged);
+  EXPECT_GT(f.off_by_a_spacing, f.outliers / 2);
+  EXPECT_GE(f.of_them_flagged, 0.85 * double(f.off_by_a_spacing));
+  EXPECT_EQ(f.samples_flagged, 0u);
+}
+
+TEST(OffSurfaceOutliers, GoFromACleanCubeWhoseSamplesStay) {
+  expect_found("cube 20k", flag(sampled_cube(20000, 31), to_cube, 200, 32));
+}
+
+TEST(OffSurfaceOutliers, GoFromACleanCylinderOnACubeWhoseSamplesStay) {
+  expect_found("cylinder on a cube 20k",
+               flag(sampled_cylinder_on_cube(20000, 33), to_cylinder_on_cube, 200, 34));
+}
+
+}  // namespace
+}  // namespace powercrust::test
