@@ -54,8 +54,9 @@ NeighbourDistances distances_of(const std::vector<Point>& samples, const Nearest
 // surface, where their distances to their nearest look like anyone's
 // (what find_outlier_samples measures), and the crust, passing through
 // every sample, spikes out to each. Measured (ctest OffSurfaceOutliers):
-// on clean 20k cubes and cylinders on cubes, 89-95% of outliers a spacing
-// or more off the surface found, none of the samples; with a band of 0.15
+// on clean 20k cubes and cylinders on cubes, 87-96% of outliers a spacing
+// or more off the surface found, and 0-2 of the samples (next to an edge)
+// over 10 draws each; with a band of 0.15
 // spacings one sample at the rim of the cylinder went, with 0.25 only
 // 84-88% were found. Under noise no plane is that clean, but locally clean
 // patches of a noisy scan mislead: the caller runs it on clean input only.
