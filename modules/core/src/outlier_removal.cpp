@@ -63,7 +63,7 @@ NeighbourDistances distances_of(const std::vector<Point>& samples, const Nearest
 constexpr double kCleanFit = 0.15;
 constexpr std::size_t kPlaneOwners = 6;
 constexpr std::size_t kPlaneSize = 8;
-constexpr int kSupport = 6;
+constexpr std::size_t kSupport = 6;
 constexpr std::size_t kPlaneTriples = 12;
 constexpr double kLeastSine = 0.3;
 constexpr double kLeastWidth = 0.3;
@@ -123,19 +123,19 @@ bool clean_nearby(const std::vector<Point>& pts, const std::vector<double>& d2, 
 bool holds_a_patch(const Point& p, const Point& unit, const std::vector<Point>& pts,
                    double spacing) {
   const double band = kSupportBand * spacing;
+  std::vector<Point> held;
+  for (const Point& q : pts)
+    if (std::abs((q - p).dot(unit)) <= band) held.push_back(q);
+  if (held.size() < kSupport) return false;
   Point centre = Point::Zero();
-  int support = 0;
-  for (const Point& q : pts)
-    if (std::abs((q - p).dot(unit)) <= band) centre += q, ++support;
-  if (support < kSupport) return false;
-  centre /= double(support);
+  for (const Point& q : held) centre += q;
+  centre /= double(held.size());
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const Point& q : pts)
-    if (std::abs((q - p).dot(unit)) <= band) {
-      const Point d = (q - centre) - (q - centre).dot(unit) * unit;
-      cov += d * d.transpose();
-    }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov / double(support),
+  for (const Point& q : held) {
+    const Point d = (q - centre) - (q - centre).dot(unit) * unit;
+    cov += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov / double(held.size()),
                                                            Eigen::EigenvaluesOnly);
   // In-plane spreads: eigenvalues 1 and 2 (0 is along the normal).
   const double width = kLeastWidth * spacing;

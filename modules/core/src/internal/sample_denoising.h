@@ -23,8 +23,10 @@ std::vector<std::uint8_t> find_outlier_samples(const std::vector<Point>& samples
                                                const std::function<void(double)>& fraction);
 
 // Adds to `outlier` (flags over `samples`, which the kd-tree `tree` holds)
-// the samples that stand off a cleanly sampled surface: more than a spacing
-// from the jet that fits their nearest samples within a fraction of one.
+// the samples that stand off a cleanly sampled surface: next to them a
+// plane fits the samples within a fraction of a spacing, yet no plane
+// through them holds a patch of their nearest (outlier_removal.cpp). For
+// clean samples only: on noisy ones it flags samples of the surface.
 void flag_off_surface_samples(const std::vector<Point>& samples, const NearestSamples& tree,
                               std::vector<std::uint8_t>& outlier,
                               const std::function<void(double)>& fraction);
