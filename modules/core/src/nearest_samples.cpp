@@ -2,6 +2,7 @@
 #include "internal/nearest_samples.h"
 
 #include <algorithm>
+#include <mutex>
 #include <utility>
 
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -18,7 +19,13 @@ namespace {
 using K = CGAL::Simple_cartesian<double>;
 using PointMap = CGAL::Pointer_property_map<K::Point_3>::const_type;
 using Traits = CGAL::Search_traits_adapter<std::size_t, PointMap, CGAL::Search_traits_3<K>>;
-using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
+using Splitter = CGAL::Sliding_midpoint<Traits>;
+// With the points cache the tree keeps the coordinates of each leaf's
+// points together (Kd_tree::build), so the samples need no spatial sort
+// for the searches to read nearby memory.
+using CachedTree = CGAL::Kd_tree<Traits, Splitter, CGAL::Tag_true, CGAL::Tag_true>;
+using Search = CGAL::Orthogonal_k_neighbor_search<
+    Traits, CGAL::internal::Spatial_searching_default_distance<Traits>::type, Splitter, CachedTree>;
 
 std::vector<K::Point_3> cgal_points(const std::vector<Point>& samples) {
   std::vector<K::Point_3> points;
@@ -27,11 +34,8 @@ std::vector<K::Point_3> cgal_points(const std::vector<Point>& samples) {
   return points;
 }
 
-}  // namespace
-
-std::vector<Index> spatial_order(const std::vector<Point>& samples) {
-  const std::vector<K::Point_3> points = cgal_points(samples);
-  std::vector<std::size_t> order(samples.size());
+std::vector<Index> hilbert_order(const std::vector<K::Point_3>& points) {
+  std::vector<std::size_t> order(points.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   using SortTraits = CGAL::Spatial_sort_traits_adapter_3<K, PointMap>;
   CGAL::hilbert_sort(order.begin(), order.end(), SortTraits(PointMap(points.data())),
@@ -39,48 +43,47 @@ std::vector<Index> spatial_order(const std::vector<Point>& samples) {
   return std::vector<Index>(order.begin(), order.end());
 }
 
-// The tree's points are the samples by rank in spatial_order(): a leaf's
-// points lie together in memory.
+}  // namespace
+
+std::vector<Index> spatial_order(const std::vector<Point>& samples) {
+  return hilbert_order(cgal_points(samples));
+}
+
 struct NearestSamples::Tree {
-  std::vector<Index> sample_of_rank;
-  std::vector<Index> rank_of_sample;
-  std::vector<K::Point_3> points;  // by rank
-  std::vector<std::size_t> ids;    // ranks
-  std::unique_ptr<Search::Tree> tree;
+  std::vector<K::Point_3> points;  // the samples'
+  std::vector<std::size_t> ids;    // sample indices
+  std::unique_ptr<CachedTree> tree;
+  // The query order, sorted when first asked for (the noise estimate alone,
+  // on clean input, never asks: 1M samples, 0.35 s of its 0.7 s).
+  std::vector<Index> order;
+  std::once_flag ordered;
 };
 
-NearestSamples::NearestSamples(const std::vector<Point>& samples)
-    : NearestSamples(samples, internal::spatial_order(samples)) {}
+NearestSamples::NearestSamples(const std::vector<Point>& samples) : tree_(new Tree) {
+  tree_->points = cgal_points(samples);
+  tree_->ids.resize(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) tree_->ids[i] = i;
+  tree_->tree = std::make_unique<CachedTree>(tree_->ids.begin(), tree_->ids.end(), Splitter(),
+                                             Traits(PointMap(tree_->points.data())));
+  tree_->tree->build();  // before threads query it
+}
 
 NearestSamples::NearestSamples(const std::vector<Point>& samples, std::vector<Index> order)
-    : tree_(new Tree) {
-  tree_->sample_of_rank = std::move(order);
-  tree_->rank_of_sample.resize(samples.size());
-  tree_->points.reserve(samples.size());
-  for (std::size_t r = 0; r < samples.size(); ++r) {
-    const Point& p = samples[tree_->sample_of_rank[r]];
-    tree_->rank_of_sample[tree_->sample_of_rank[r]] = Index(r);
-    tree_->points.emplace_back(p.x(), p.y(), p.z());
-  }
-  tree_->ids.resize(samples.size());
-  for (std::size_t r = 0; r < samples.size(); ++r) tree_->ids[r] = r;
-  tree_->tree = std::make_unique<Search::Tree>(tree_->ids.begin(), tree_->ids.end(),
-                                               Search::Tree::Splitter(),
-                                               Traits(PointMap(tree_->points.data())));
-  tree_->tree->build();  // before threads query it
+    : NearestSamples(samples) {
+  tree_->order = std::move(order);
+  std::call_once(tree_->ordered, [] {});
 }
 
 NearestSamples::~NearestSamples() = default;
 
 std::vector<Index> NearestSamples::of(std::size_t i, unsigned k) const {
-  const std::size_t rank = tree_->rank_of_sample[i];
-  const Search search(*tree_->tree, tree_->points[rank], k, 0, true,
+  const Search search(*tree_->tree, tree_->points[i], k, 0, true,
                       Search::Distance(PointMap(tree_->points.data())));
   std::vector<Index> out;
   out.reserve(k);
   out.push_back(Index(i));
   for (const auto& hit : search)
-    if (hit.first != rank) out.push_back(tree_->sample_of_rank[hit.first]);
+    if (hit.first != i) out.push_back(Index(hit.first));
   // Another sample at i's own point (none after merging) would take i's place.
   if (out.size() > k) out.resize(k);
   return out;
@@ -104,6 +107,9 @@ std::vector<Index> NearestSamples::of(std::size_t i, unsigned k,
 
 std::size_t NearestSamples::size() const { return tree_->points.size(); }
 
-const std::vector<Index>& NearestSamples::spatial_order() const { return tree_->sample_of_rank; }
+const std::vector<Index>& NearestSamples::spatial_order() const {
+  std::call_once(tree_->ordered, [this] { tree_->order = hilbert_order(tree_->points); });
+  return tree_->order;
+}
 
 }  // namespace powercrust::internal
