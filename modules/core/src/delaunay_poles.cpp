@@ -111,12 +111,37 @@ void triangulate(const std::vector<Point>& samples, const Eigen::AlignedBox3d& b
   }
 }
 
-// Every finite cell's circumcentre, computed once and robustly: CGAL's
-// filtered formula, recomputed exactly where the floating-point centre
-// fails the in-sphere test (a nearly flat tetrahedron). Cells keep CGAL's
-// order, which is also their order in memory (sorting them by sample was
-// measured slower: the cells' reads then jump around). Each cell writes
-// only its own slots.
+// Below this volume, in cubes of its longest edge from its first corner, a
+// cell's centre comes from CGAL's robust construction.
+constexpr double kFlatCell = 1e-6;
+
+// A cell's circumcentre as CGAL's robust construction gives it, without
+// its in-sphere check where the cell is far from flat. The double formula
+// (the one the construction tries first) solves a system whose condition
+// number is below 6 / kFlatCell there, so the centre lies within about
+// 1e-9 of the radius of the true one: the check, which sends only centres
+// outside the sphere to exact arithmetic, would pass and return the same
+// doubles. It cost a third of this step (1M ellipsoid, one thread: 0.87 s,
+// 0.62 s without).
+K::Point_3 circumcenter(const K::Point_3& p, const K::Point_3& q, const K::Point_3& r,
+                        const K::Point_3& s) {
+  double nx, ny, nz, den;
+  CGAL::determinants_for_circumcenterC3(p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), r.x(), r.y(),
+                                        r.z(), s.x(), s.y(), s.z(), nx, ny, nz, den);
+  const double longest2 = std::max({CGAL::squared_distance(p, q), CGAL::squared_distance(p, r),
+                                    CGAL::squared_distance(p, s)});
+  if (den * den > kFlatCell * kFlatCell * longest2 * longest2 * longest2) {
+    const double inv = 1 / (2 * den);
+    return K::Point_3(p.x() + nx * inv, p.y() - ny * inv, p.z() + nz * inv);
+  }
+  static const CGAL::Robust_circumcenter_filtered_traits_3<K> traits;
+  return traits.construct_circumcenter_3_object()(p, q, r, s);
+}
+
+// Every finite cell's circumcentre, computed once and robustly (above).
+// Cells keep CGAL's order, which is also their order in memory (sorting
+// them by sample was measured slower: the cells' reads then jump around).
+// Each cell writes only its own slots.
 VoronoiVertices voronoi_vertices(const Delaunay& dt, const ProgressCallback& progress) {
   std::vector<Delaunay::Cell_handle> cells;
   cells.reserve(dt.number_of_finite_cells());
@@ -126,8 +151,6 @@ VoronoiVertices voronoi_vertices(const Delaunay& dt, const ProgressCallback& pro
   vv.centers.resize(cells.size());
   vv.touches_box.resize(cells.size());
   vv.ranks.resize(cells.size());
-  const CGAL::Robust_circumcenter_filtered_traits_3<K> traits;
-  const auto circumcenter = traits.construct_circumcenter_3_object();
   parallel_blocks(cells.size(), ticker, [&](std::size_t i) {
     const Delaunay::Cell_handle c = cells[i];
     const K::Point_3 p = circumcenter(c->vertex(0)->point(), c->vertex(1)->point(),
