@@ -297,9 +297,7 @@ std::uint64_t edge_key(Index a, Index b) {
   return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
 }
 
-std::vector<TwoCorners> two_corner_vertices(const Crust& crust,
-                                            std::unordered_set<std::uint64_t>& edges,
-                                            ProgressTicker& ticker) {
+std::vector<TwoCorners> two_corner_vertices(const Crust& crust, ProgressTicker& ticker) {
   std::vector<TwoCorners> tc(crust.vertices.size());
   for (std::uint32_t f = 0; f < crust.faces.size(); ++f) {
     ticker.step();
@@ -313,19 +311,51 @@ std::vector<TwoCorners> two_corner_vertices(const Crust& crust,
                              std::max(c[(k + n - 1) % n], c[(k + 1) % n])};
       }
       ++t.count;
-      edges.insert(edge_key(c[k], c[(k + 1) % n]));
     }
   }
   return tc;
 }
+
+// The crust's edges, looked up through the faces around a vertex (with
+// the vertex counts of two_corner_vertices as their sizes), and the edges
+// a dissolving adds. A hash set of all edges took most of this step (1M
+// ellipsoid: 3 million inserts).
+class CrustEdges {
+ public:
+  CrustEdges(const Crust& crust, const std::vector<TwoCorners>& tc) : crust_(crust) {
+    offsets_.assign(tc.size() + 1, 0);
+    for (std::size_t v = 0; v < tc.size(); ++v) offsets_[v + 1] = offsets_[v] + tc[v].count;
+    faces_.resize(offsets_.back());
+    std::vector<std::size_t> fill(offsets_.begin(), offsets_.end() - 1);
+    for (std::uint32_t f = 0; f < crust.faces.size(); ++f)
+      for (const Index* c = crust.faces.begin(f); c != crust.faces.end(f); ++c) faces_[fill[*c]++] = f;
+  }
+  bool contains(Index a, Index b) const {
+    if (added_.count(edge_key(a, b))) return true;
+    for (std::size_t k = offsets_[a]; k < offsets_[a + 1]; ++k) {
+      const Index* c = crust_.faces.begin(faces_[k]);
+      const std::uint32_t n = crust_.faces.degree(faces_[k]);
+      for (std::uint32_t i = 0; i < n; ++i)
+        if (c[i] == a && (c[(i + 1) % n] == b || c[(i + n - 1) % n] == b)) return true;
+    }
+    return false;
+  }
+  void add(Index a, Index b) { added_.insert(edge_key(a, b)); }
+
+ private:
+  const Crust& crust_;
+  std::vector<std::size_t> offsets_;
+  std::vector<std::uint32_t> faces_;
+  std::unordered_set<std::uint64_t> added_;
+};
 
 }  // namespace
 
 void dissolve_two_face_vertices(Crust& crust, CleanupCounts& counts,
                                 const ProgressCallback& progress) {
   ProgressTicker ticker(progress, Phase::Crust, 0.7, 0.79, crust.faces.size(), kLoopStride);
-  std::unordered_set<std::uint64_t> edges;
-  const std::vector<TwoCorners> tc = two_corner_vertices(crust, edges, ticker);
+  const std::vector<TwoCorners> tc = two_corner_vertices(crust, ticker);
+  CrustEdges edges(crust, tc);
   std::vector<std::uint32_t> degree(crust.faces.size());
   for (std::uint32_t f = 0; f < crust.faces.size(); ++f) degree[f] = crust.faces.degree(f);
   std::vector<std::uint8_t> dissolve(crust.vertices.size(), 0);
@@ -333,11 +363,11 @@ void dissolve_two_face_vertices(Crust& crust, CleanupCounts& counts,
     const TwoCorners& t = tc[v];
     if (t.count != 2 || t.face[0] == t.face[1] || t.around[0] != t.around[1]) continue;
     const Index a = t.around[0][0], b = t.around[0][1];
-    if (dissolve[a] || dissolve[b] || edges.count(edge_key(a, b))) continue;
+    if (dissolve[a] || dissolve[b] || edges.contains(a, b)) continue;
     if (degree[t.face[0]] <= 3 || degree[t.face[1]] <= 3) continue;
     dissolve[v] = 1;
     --degree[t.face[0]], --degree[t.face[1]];
-    edges.insert(edge_key(a, b));
+    edges.add(a, b);
     ++counts.vertices_dissolved;
   }
   if (counts.vertices_dissolved == 0) return;
