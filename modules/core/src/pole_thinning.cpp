@@ -24,6 +24,10 @@
 #include <numeric>
 #include <vector>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_sort.h>
+#endif
+
 #include "internal/pole_thinning.h"
 #include "internal/progress_ticker.h"
 
@@ -165,9 +169,9 @@ struct ThinningTest {
 // The poles by decreasing radius, equal radii by index: the order of a
 // stable sort by radius, from a sort of (radius, index) keys, which reads
 // its keys in place where the stable sort's comparisons looked up radii
-// all over memory (2M poles: 0.37 s before). The sort of millions of
-// poles is one call: the comparisons report too (a throw discards the
-// keys; the order itself does not depend on the reports).
+// all over memory (2M poles: 0.37 s before). The keys are distinct, so the
+// parallel sort gives the same order on any number of threads; it reports
+// before and after (2M poles sort in about 0.2 s on one thread).
 std::vector<std::int32_t> largest_first(const std::vector<double>& radii,
                                         const ProgressCallback& progress) {
   struct Key {
@@ -177,11 +181,16 @@ std::vector<std::int32_t> largest_first(const std::vector<double>& radii,
   std::vector<Key> keys(radii.size());
   for (std::size_t p = 0; p < radii.size(); ++p)  // NaN last: a strict weak order
     keys[p] = {std::isnan(radii[p]) ? -HUGE_VAL : radii[p], static_cast<std::int32_t>(p)};
-  ProgressTicker sorting(progress, Phase::Poles, 0.91, 0.91, 1, std::size_t(1) << 22);
-  std::sort(keys.begin(), keys.end(), [&](const Key& a, const Key& b) {
-    sorting.step();
+  if (progress) progress(Phase::Poles, 0.91);
+  const auto larger = [](const Key& a, const Key& b) {
     return a.radius > b.radius || (a.radius == b.radius && a.pole < b.pole);
-  });
+  };
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_sort(keys.begin(), keys.end(), larger);
+#else
+  std::sort(keys.begin(), keys.end(), larger);
+#endif
+  if (progress) progress(Phase::Poles, 0.91);
   std::vector<std::int32_t> order(keys.size());
   for (std::size_t k = 0; k < keys.size(); ++k) order[k] = keys[k].pole;
   return order;
