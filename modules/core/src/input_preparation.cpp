@@ -6,6 +6,10 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_sort.h>
+#endif
+
 #include "internal/parallel_blocks.h"
 #include "internal/prepared_samples.h"
 #include "internal/sample_denoising.h"
@@ -30,12 +34,34 @@ bool lexicographic_less(const Point& p, const Point& q) {
   return std::lexicographical_compare(p.data(), p.data() + 3, q.data(), q.data() + 3);
 }
 
+// The indices by point, lexicographically, equal points by index (the
+// order of a stable sort). The keys carry their coordinates, so the sort
+// reads them in place, and are distinct, so the parallel sort gives the
+// same order on any number of threads (1M points: 0.12 s as an indirect
+// stable sort on one thread).
+std::vector<Index> lexicographic_order(const std::vector<Point>& points) {
+  struct Key {
+    Point p;
+    Index i;
+  };
+  std::vector<Key> keys(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) keys[i] = {points[i], static_cast<Index>(i)};
+  const auto less = [](const Key& a, const Key& b) {
+    return lexicographic_less(a.p, b.p) || (a.p == b.p && a.i < b.i);
+  };
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_sort(keys.begin(), keys.end(), less);
+#else
+  std::sort(keys.begin(), keys.end(), less);
+#endif
+  std::vector<Index> order(points.size());
+  for (std::size_t k = 0; k < keys.size(); ++k) order[k] = keys[k].i;
+  return order;
+}
+
 // Merges exact duplicates, keeping the order of first appearance.
 void merge_duplicates(const std::vector<Point>& points, PreparedSamples& out) {
-  std::vector<Index> order(points.size());
-  std::iota(order.begin(), order.end(), Index{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](Index a, Index b) { return lexicographic_less(points[a], points[b]); });
+  const std::vector<Index> order = lexicographic_order(points);
   std::vector<Index> representative(points.size());
   for (std::size_t k = 0; k < order.size(); ++k) {
     const bool same = k > 0 && points[order[k]] == points[order[k - 1]];
