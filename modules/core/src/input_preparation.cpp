@@ -6,10 +6,6 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/parallel_sort.h>
-#endif
-
 #include "internal/parallel_blocks.h"
 #include "internal/prepared_samples.h"
 #include "internal/sample_denoising.h"
@@ -49,11 +45,7 @@ std::vector<Index> lexicographic_order(const std::vector<Point>& points) {
   const auto less = [](const Key& a, const Key& b) {
     return lexicographic_less(a.p, b.p) || (a.p == b.p && a.i < b.i);
   };
-#ifdef CGAL_LINKED_WITH_TBB
-  tbb::parallel_sort(keys.begin(), keys.end(), less);
-#else
-  std::sort(keys.begin(), keys.end(), less);
-#endif
+  parallel_sort(keys.begin(), keys.end(), less);
   std::vector<Index> order(points.size());
   for (std::size_t k = 0; k < keys.size(); ++k) order[k] = keys[k].i;
   return order;

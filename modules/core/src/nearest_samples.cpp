@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <mutex>
-#include <utility>
 
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
@@ -54,7 +53,7 @@ struct NearestSamples::Tree {
   std::vector<std::size_t> ids;    // sample indices
   std::unique_ptr<CachedTree> tree;
   // The query order, sorted when first asked for (the noise estimate alone,
-  // on clean input, never asks: 1M samples, 0.35 s of its 0.7 s).
+  // on clean input, never asks: 1M samples, the sort was 0.35 s of 0.7 s).
   std::vector<Index> order;
   std::once_flag ordered;
 };
@@ -66,12 +65,6 @@ NearestSamples::NearestSamples(const std::vector<Point>& samples) : tree_(new Tr
   tree_->tree = std::make_unique<CachedTree>(tree_->ids.begin(), tree_->ids.end(), Splitter(),
                                              Traits(PointMap(tree_->points.data())));
   tree_->tree->build();  // before threads query it
-}
-
-NearestSamples::NearestSamples(const std::vector<Point>& samples, std::vector<Index> order)
-    : NearestSamples(samples) {
-  tree_->order = std::move(order);
-  std::call_once(tree_->ordered, [] {});
 }
 
 NearestSamples::~NearestSamples() = default;

@@ -143,7 +143,7 @@ void look_wider_at_corners(const std::vector<Point>& samples, const std::vector<
   for (Index i : order)
     if (runs_out[i]) ends.push_back(i);
   if (ends.empty()) return;
-  const NearestSamples tree(samples, order);
+  const NearestSamples tree(samples);
   parallel_range(0, ends.size(), [&](std::size_t k) {
     const Index i = ends[k];
     candidates[i] = edge_point(samples, tree.of(i, kCornerNeighbours * neighbors), normals, oriented);
@@ -187,7 +187,7 @@ double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned 
     const double from = double(round) / rounds, mid = (round + 0.5) / rounds,
                  to = double(round + 1) / rounds;
     if (round > 0 || !first_given) {
-      const NearestSamples tree(samples, order);
+      const NearestSamples tree(samples);
       parallel_blocks(n, kSmoothingBlock, from, mid, fraction, [&](std::size_t j) {
         nearest[order[j]] = tree.of(order[j], neighbors);
       });

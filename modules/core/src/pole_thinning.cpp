@@ -24,10 +24,7 @@
 #include <numeric>
 #include <vector>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/parallel_sort.h>
-#endif
-
+#include "internal/parallel_blocks.h"
 #include "internal/pole_thinning.h"
 #include "internal/progress_ticker.h"
 
@@ -185,11 +182,7 @@ std::vector<std::int32_t> largest_first(const std::vector<double>& radii,
   const auto larger = [](const Key& a, const Key& b) {
     return a.radius > b.radius || (a.radius == b.radius && a.pole < b.pole);
   };
-#ifdef CGAL_LINKED_WITH_TBB
-  tbb::parallel_sort(keys.begin(), keys.end(), larger);
-#else
-  std::sort(keys.begin(), keys.end(), larger);
-#endif
+  parallel_sort(keys.begin(), keys.end(), larger);
   if (progress) progress(Phase::Poles, 0.91);
   std::vector<std::int32_t> order(keys.size());
   for (std::size_t k = 0; k < keys.size(); ++k) order[k] = keys[k].pole;

@@ -12,10 +12,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/intersections.h>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/parallel_sort.h>
-#endif
-
 #include "internal/parallel_blocks.h"
 #include "internal/triangle_intersections.h"
 
@@ -198,11 +194,7 @@ std::vector<Entry> grid_entries(const Grid& grid, const std::vector<FloatBox>& b
       if (plan.visit[level[t]][coarser])
         entries.push_back({Grid::key(coarser, grid.cell(exact_boxes[t].lo, coarser)), 1, t, low_x});
   }
-#ifdef CGAL_LINKED_WITH_TBB
-  tbb::parallel_sort(entries.begin(), entries.end());
-#else
-  std::sort(entries.begin(), entries.end());
-#endif
+  parallel_sort(entries.begin(), entries.end(), std::less<Entry>());
   return entries;
 }
 

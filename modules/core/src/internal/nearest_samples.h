@@ -31,10 +31,6 @@ std::vector<Index> spatial_order(const std::vector<Point>& samples);
 class NearestSamples {
  public:
   explicit NearestSamples(const std::vector<Point>& samples);
-  // With `order`, a permutation of the samples, as spatial_order(): a
-  // caller that already sorted the samples (or samples that moved little
-  // since) saves the sort.
-  NearestSamples(const std::vector<Point>& samples, std::vector<Index> order);
   ~NearestSamples();
   NearestSamples(const NearestSamples&) = delete;
   NearestSamples& operator=(const NearestSamples&) = delete;

@@ -13,6 +13,7 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 #endif
 
 #include "internal/progress_ticker.h"
@@ -30,6 +31,18 @@ void parallel_range(std::size_t begin, std::size_t end, Body&& body) {
                     });
 #else
   for (std::size_t i = begin; i != end; ++i) body(i);
+#endif
+}
+
+// Sorts [first, last) by `less` on the worker threads. Not stable: with a
+// strict total order (distinct keys) the result is the same for any
+// thread count.
+template <class Iterator, class Less>
+void parallel_sort(Iterator first, Iterator last, Less less) {
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_sort(first, last, less);
+#else
+  std::sort(first, last, less);
 #endif
 }
 
