@@ -150,22 +150,31 @@ LocalQuadric plane_through(const std::vector<Point>& samples, const std::vector<
 }
 
 // A face's plane, fitted again without the samples more than
-// kTrimResiduals of its RMS residual off it. A plane, not the smoothing's
+// kTrimResiduals of its RMS residual off it: once, or on samples lying on
+// their faces until none is left that far off (SampleNoise). A plane, not the smoothing's
 // jet: a jet fitted to a face's few samples next to a corner bends with
 // their noise where it is extrapolated to the corner (20k cube, noise
 // 0.2%: corner points a median 0.023 from the corners with faces, 0.011
 // with planes, 0.33 spacings).
-LocalQuadric face_fit(const std::vector<Point>& samples, const std::vector<Index>& side) {
-  const LocalQuadric first = plane_through(samples, side);
-  if (!first.valid) return first;
-  std::vector<Index> kept;
-  for (Index j : side)
-    if (std::abs((samples[j] - first.centre).dot(first.frame.col(0))) <=
-        kTrimResiduals * first.rms_residual)
-      kept.push_back(j);
-  if (kept.size() == side.size()) return first;
-  const LocalQuadric trimmed = plane_through(samples, kept);
-  return trimmed.valid ? trimmed : first;
+LocalQuadric face_fit(const std::vector<Point>& samples, const std::vector<Index>& side,
+                      SampleNoise noise) {
+  LocalQuadric fit = plane_through(samples, side);
+  std::vector<Index> members = side;
+  // Each trim leaves fewer samples: at most as many trims as samples.
+  const std::size_t trims = noise == SampleNoise::Smoothed ? 1 : side.size();
+  for (std::size_t trim = 0; trim < trims && fit.valid; ++trim) {
+    std::vector<Index> kept;
+    for (Index j : members)
+      if (std::abs((samples[j] - fit.centre).dot(fit.frame.col(0))) <=
+          kTrimResiduals * fit.rms_residual)
+        kept.push_back(j);
+    if (kept.size() == members.size()) break;
+    const LocalQuadric trimmed = plane_through(samples, kept);
+    if (!trimmed.valid) break;
+    fit = trimmed;
+    members.swap(kept);
+  }
+  return fit;
 }
 
 // The plane through `side` across the mean of its members' normals
@@ -247,7 +256,7 @@ enum class FacePlanes { Fitted, ByNormals };
 
 Sides sides_of(const std::vector<Point>& samples, const std::vector<Index>& nearest,
                const std::vector<Point>& normals, const std::vector<Point>& oriented,
-               FacePlanes planes) {
+               FacePlanes planes, SampleNoise noise = SampleNoise::Smoothed) {
   Sides found;
   std::vector<Index> rest = nearest;
   // Largest first: a side seeded by a sample right at the edge, with a
@@ -261,7 +270,7 @@ Sides sides_of(const std::vector<Point>& samples, const std::vector<Index>& near
     rest = without(rest, group);
     std::vector<Index> side = side_of_first(samples, std::move(group), normals, oriented);
     if (side.size() < fewest()) break;
-    LocalQuadric face = planes == FacePlanes::Fitted ? face_fit(samples, side)
+    LocalQuadric face = planes == FacePlanes::Fitted ? face_fit(samples, side, noise)
                                                      : normal_plane(samples, side, normals);
     if (!face.valid || !std::all_of(found.faces.begin(), found.faces.end(),
                                     [&](const LocalQuadric& q) { return apart(q, face); }))
@@ -330,10 +339,11 @@ std::vector<Point> thinned(const std::vector<std::pair<Point, double>>& proposed
 std::optional<EdgeProposal> edge_point(const std::vector<Point>& samples,
                                        const std::vector<Index>& nearest,
                                        const std::vector<Point>& normals,
-                                       const std::vector<Point>& oriented, bool* runs_out) {
+                                       const std::vector<Point>& oriented, bool* runs_out,
+                                       SampleNoise noise) {
   if (runs_out) *runs_out = false;
   if (!turns_away(nearest, normals)) return std::nullopt;
-  const Sides found = sides_of(samples, nearest, normals, oriented, FacePlanes::Fitted);
+  const Sides found = sides_of(samples, nearest, normals, oriented, FacePlanes::Fitted, noise);
   const auto& faces = found.faces;
   if (faces.size() < 2) return std::nullopt;
   const Point& p = samples[nearest[0]];

@@ -137,15 +137,10 @@ std::vector<std::vector<Index>> first_round_nearest(const NearestSamples& tree,
   return nearest;
 }
 
-// Smoothing may move two samples onto one point; they are merged again.
-void smooth(PreparedSamples& prepared, const Options& o,
-            std::vector<std::vector<Index>> first_nearest, std::vector<Point> oriented,
-            Statistics& stats, const std::function<void(double)>& fraction) {
-  std::vector<Point> edge_points;
-  stats.mean_smoothing_shift =
-      smooth_samples(prepared.samples, o.smoothing_neighbors, o.smoothing_rounds,
-                     std::move(first_nearest), fraction, std::move(oriented), &edge_points);
-  stats.samples_smoothed = prepared.samples.size();
+// The samples with the edge points added, merged again: smoothing may move
+// two samples onto one point.
+void merge_with(PreparedSamples& prepared, const std::vector<Point>& edge_points,
+                Statistics& stats) {
   stats.edge_samples_added = edge_points.size();
   // They stand for no input point: input_to_sample does not reach them.
   prepared.samples.insert(prepared.samples.end(), edge_points.begin(), edge_points.end());
@@ -154,6 +149,38 @@ void smooth(PreparedSamples& prepared, const Options& o,
   compose(prepared.input_to_sample, merged.input_to_sample);
   prepared.samples = std::move(merged.samples);
   prepared.duplicates += merged.duplicates;
+}
+
+void smooth(PreparedSamples& prepared, const Options& o,
+            std::vector<std::vector<Index>> first_nearest, std::vector<Point> oriented,
+            Statistics& stats, const std::function<void(double)>& fraction) {
+  std::vector<Point> edge_points;
+  stats.mean_smoothing_shift =
+      smooth_samples(prepared.samples, o.smoothing_neighbors, o.smoothing_rounds,
+                     std::move(first_nearest), fraction, std::move(oriented), &edge_points);
+  stats.samples_smoothed = prepared.samples.size();
+  merge_with(prepared, edge_points, stats);
+}
+
+// The neighbours the edges of clean samples are looked for among: as many
+// as the smoothing's of noisy ones. Random samples leave an edge's strip a
+// spacing or more wide unsampled here and there, and the crust cuts the
+// edge off there; on a clean input that is the Hausdorff distance that
+// --noise 0 gives, by definition, but once outliers were removed the output
+// is no longer that, and edge points pay. Measured on 20k cubes and
+// cylinders on cubes with 1% outliers, 4 seeds each: 0.87-1.25% of the
+// diagonal from the true surface without, 0.51-0.82% with, the worst at
+// corners; smooth shapes get none.
+constexpr unsigned kCleanEdgeNeighbours = 48;
+
+// The entries of `all` (one per sample before the outliers went, or none)
+// of the samples kept.
+std::vector<Point> kept_only(const std::vector<Point>& all, const std::vector<Index>& kept) {
+  std::vector<Point> out;
+  if (all.empty()) return out;
+  out.reserve(kept.size());
+  for (Index s : kept) out.push_back(all[s]);
+  return out;
 }
 
 }  // namespace
@@ -180,20 +207,20 @@ void denoise_samples(PreparedSamples& prepared, const NearestSamples& tree, cons
     // samples the planes of locally clean patches mislead (Berger lord_quas,
     // level 0.23: 31 more samples flagged and a handle, genus 0 -> 1).
     const bool off_surface = o.smoothing_neighbors == 0 && o.noise_lambda == 0;
-    const double found = off_surface ? 0.5 * split : split;
+    const double found = off_surface ? 0.4 * split : split, off = off_surface ? 0.8 : split;
     outlier = find_outlier_samples(prepared.samples, tree, o.outlier_factor, part(0.0, found));
-    if (off_surface) flag_off_surface_samples(prepared.samples, tree, outlier, part(found, split));
+    if (off_surface) flag_off_surface_samples(prepared.samples, tree, outlier, part(found, off));
     kept = drop_outliers(prepared, outlier, stats);
+    if (off_surface && stats.outliers_removed > 0) {
+      const std::vector<Point> edge_points = edge_points_of_clean_samples(
+          prepared.samples, kCleanEdgeNeighbours, kept_only(oriented, kept), part(off, split));
+      if (!edge_points.empty()) merge_with(prepared, edge_points, stats);
+    }
   }
   if (o.smoothing_neighbors > 0) {
     const double from = o.outlier_factor > 0 ? split : 0.0, mid = from + 0.1 * (1.0 - from);
     auto first = first_round_nearest(tree, outlier, kept, o.smoothing_neighbors, part(from, mid));
-    std::vector<Point> kept_oriented;
-    if (!oriented.empty()) {
-      kept_oriented.reserve(kept.size());
-      for (Index s : kept) kept_oriented.push_back(oriented[s]);
-    }
-    smooth(prepared, o, std::move(first), std::move(kept_oriented), stats, part(mid, 1.0));
+    smooth(prepared, o, std::move(first), kept_only(oriented, kept), stats, part(mid, 1.0));
   }
   require_solid(prepared.samples, " after denoising");
   prepared.bounds = Eigen::AlignedBox3d();

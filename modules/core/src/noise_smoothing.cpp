@@ -137,7 +137,7 @@ Point smoothed(const std::vector<Point>& samples, const std::vector<Index>& near
 void look_wider_at_corners(const std::vector<Point>& samples, const std::vector<Index>& order,
                            unsigned neighbors, const std::vector<Point>& normals,
                            const std::vector<Point>& oriented,
-                           const std::vector<std::uint8_t>& runs_out,
+                           const std::vector<std::uint8_t>& runs_out, SampleNoise noise,
                            std::vector<std::optional<EdgeProposal>>& candidates) {
   std::vector<Index> ends;
   for (Index i : order)
@@ -146,7 +146,8 @@ void look_wider_at_corners(const std::vector<Point>& samples, const std::vector<
   const NearestSamples tree(samples);
   parallel_range(0, ends.size(), [&](std::size_t k) {
     const Index i = ends[k];
-    candidates[i] = edge_point(samples, tree.of(i, kCornerNeighbours * neighbors), normals, oriented);
+    candidates[i] = edge_point(samples, tree.of(i, kCornerNeighbours * neighbors), normals,
+                               oriented, nullptr, noise);
   });
 }
 
@@ -208,14 +209,44 @@ double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned 
       edge_candidates[i] = edge_point(samples, nearest[i], normals, oriented, &out);
       runs_out[i] = out;
     });
-    if (edges) look_wider_at_corners(samples, order, neighbors, normals, oriented, runs_out,
-                                     edge_candidates);
+    if (edges)
+      look_wider_at_corners(samples, order, neighbors, normals, oriented, runs_out,
+                            SampleNoise::Smoothed, edge_candidates);
     samples.swap(next);
   }
   if (edge_points) *edge_points = spaced_edge_points(samples, nearest, edge_candidates);
   double shift = 0;
   for (std::size_t i = 0; i < n; ++i) shift += (samples[i] - original[i]).norm();
   return shift / double(n);
+}
+
+// The last smoothing round's search for edge points, on samples that
+// stay where they are: the same neighbours, sharpened normals and sides.
+std::vector<Point> edge_points_of_clean_samples(const std::vector<Point>& samples,
+                                                unsigned neighbors, std::vector<Point> oriented,
+                                                const std::function<void(double)>& fraction) {
+  const std::size_t n = samples.size();
+  if (n <= std::max(neighbors, 6u)) return {};
+  const std::vector<Index> order = spatial_order(samples);
+  std::vector<std::vector<Index>> nearest(n);
+  const NearestSamples tree(samples);
+  parallel_blocks(n, kSmoothingBlock, 0.0, 0.3, fraction,
+                  [&](std::size_t j) { nearest[order[j]] = tree.of(order[j], neighbors); });
+  std::vector<Point> normals;
+  edge_normals(samples, nearest, order, normal_neighbours(probed_level(samples, nearest), neighbors),
+               0.5, fraction, normals);
+  oriented = facing_normals(std::move(oriented), nearest);
+  std::vector<std::optional<EdgeProposal>> candidates(n);
+  std::vector<std::uint8_t> runs_out(n, 0);
+  parallel_blocks(n, kSmoothingBlock, 0.5, 0.9, fraction, [&](std::size_t j) {
+    const Index i = order[j];
+    bool out = false;
+    candidates[i] = edge_point(samples, nearest[i], normals, oriented, &out, SampleNoise::OnFaces);
+    runs_out[i] = out;
+  });
+  look_wider_at_corners(samples, order, neighbors, normals, oriented, runs_out,
+                        SampleNoise::OnFaces, candidates);
+  return spaced_edge_points(samples, nearest, candidates);
 }
 
 }  // namespace powercrust::internal

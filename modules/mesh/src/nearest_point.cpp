@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "nearest_point.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -12,10 +13,20 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <tbb/info.h>
 #endif
 
 namespace powercrust::mesh::internal {
 namespace {
+
+#ifdef CGAL_LINKED_WITH_TBB
+// The arena's threads for a cap of `threads` (0: all): at most the
+// hardware's, above which oneTBB runs no more anyway and warns on stderr.
+inline int arena_threads(unsigned threads) {
+  const int hardware = std::max(1, tbb::info::default_concurrency());
+  return threads > 0 ? std::min(static_cast<int>(threads), hardware) : tbb::task_arena::automatic;
+}
+#endif
 
 using Kernel = CGAL::Simple_cartesian<double>;
 using Search = CGAL::Orthogonal_k_neighbor_search<CGAL::Search_traits_3<Kernel>>;
@@ -45,7 +56,7 @@ std::vector<double> NearestPoint::distances(const std::vector<Point>& queries,
   std::vector<double> out(queries.size());
 #ifdef CGAL_LINKED_WITH_TBB
   // Queries only read the tree (built in the constructor).
-  tbb::task_arena arena(threads > 0 ? static_cast<int>(threads) : tbb::task_arena::automatic);
+  tbb::task_arena arena(arena_threads(threads));
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, queries.size(), 4096),
                       [&](const tbb::blocked_range<std::size_t>& r) {

@@ -6,6 +6,7 @@
 // caller combines the slots in index order, so the result is the same for
 // any thread count. Progress is reported by the caller, between loops, on
 // its own thread.
+#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <utility>
@@ -15,15 +16,25 @@
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
+#include <tbb/info.h>
 #endif
 
 namespace powercrust::scan {
+
+#ifdef CGAL_LINKED_WITH_TBB
+// The arena's threads for a cap of `threads` (0: all): at most the
+// hardware's, above which oneTBB runs no more anyway and warns on stderr.
+inline int arena_threads(unsigned threads) {
+  const int hardware = std::max(1, tbb::info::default_concurrency());
+  return threads > 0 ? std::min(static_cast<int>(threads), hardware) : tbb::task_arena::automatic;
+}
+#endif
 
 // body(i) for every i in [0, n), in any order, on any thread.
 template <class Body>
 void for_each_index(std::size_t n, unsigned threads, Body&& body) {
 #ifdef CGAL_LINKED_WITH_TBB
-  tbb::task_arena arena(threads > 0 ? static_cast<int>(threads) : tbb::task_arena::automatic);
+  tbb::task_arena arena(arena_threads(threads));
   arena.execute([&] {
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) { body(i); });
   });
@@ -56,7 +67,7 @@ void ordered_pipeline(std::size_t n, unsigned threads, First&& first, Second&& s
   using A = decltype(first(std::size_t(0)));
   using B = decltype(second(std::size_t(0), std::declval<A>()));
 #ifdef CGAL_LINKED_WITH_TBB
-  tbb::task_arena arena(threads > 0 ? static_cast<int>(threads) : tbb::task_arena::automatic);
+  tbb::task_arena arena(arena_threads(threads));
   const std::size_t tokens = 2 * static_cast<std::size_t>(arena.max_concurrency());
   arena.execute([&] {
     std::size_t next = 0;

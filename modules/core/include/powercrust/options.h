@@ -84,8 +84,12 @@ struct Options {
   // points far from every surface. Without smoothing and the skinnyness test
   // (clean samples: noise level below 0.1), samples that stand a spacing or
   // more off a cleanly sampled surface go too: no plane through them holds a
-  // patch of their neighbours (outlier_removal.cpp). On noisier samples
-  // those near a surface are left to smoothing.
+  // patch of their neighbours (outlier_removal.cpp), and when any went,
+  // points are added on the sharp edges and corners of the samples left, as
+  // the smoothing adds them (Statistics::edge_samples_added): 20k cubes and
+  // cylinders on cubes with 1% outliers came 0.87-1.25% of the diagonal from
+  // the true surface without, 0.51-0.82% with. On noisier samples those
+  // near a surface are left to smoothing.
   double outlier_factor = 0.0;
   // smoothing_neighbors > 0: each sample is moved onto the degree-2 jet
   // surface fitted to it and those of its smoothing_neighbors - 1 nearest

@@ -89,7 +89,7 @@ struct Statistics {
   std::size_t outliers_removed = 0;     // Options::outlier_factor
   std::size_t samples_smoothed = 0;    // Options::smoothing_neighbors
   double mean_smoothing_shift = 0;     // mean distance a sample moved
-  std::size_t edge_samples_added = 0;  // on sharp edges and corners, by the smoothing
+  std::size_t edge_samples_added = 0;  // on sharp edges and corners (smoothing, or clean outlier removal)
   double noise_estimate_seconds = 0;   // Options::noise_auto, within Phase::Preparing
   std::size_t delaunay_cells = 0;
   std::size_t poles = 0;

@@ -28,11 +28,21 @@ struct EdgeProposal {
   bool corner = false;  // where three sides meet
   std::array<Point, 3> edges{};  // at a corner, the unit directions of its edges
 };
+// How the samples lie on their faces, which says how each face's plane is
+// fitted. Smoothed: within the noise the smoothing left, and a fit trimmed
+// once of the samples two RMS residuals off it. OnFaces (clean samples, as
+// after outlier removal alone): exactly, and the fit is trimmed until no
+// sample stands that far off, so that samples of another face that a side
+// let in (next to a corner, where normals are estimated across two faces)
+// all go; one trim left a clean cube's corner points 0.01 (a third of a
+// spacing) off the corners.
+enum class SampleNoise { Smoothed, OnFaces };
 std::optional<EdgeProposal> edge_point(const std::vector<Point>& samples,
                                        const std::vector<Index>& nearest,
                                        const std::vector<Point>& normals,
                                        const std::vector<Point>& oriented,
-                                       bool* runs_out = nullptr);
+                                       bool* runs_out = nullptr,
+                                       SampleNoise noise = SampleNoise::Smoothed);
 // With runs_out, *runs_out says whether an edge was found that stops
 // short of the point, as next to a corner whose third face has too few
 // samples among `nearest`: worth another look with more neighbours

@@ -49,4 +49,12 @@ double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned 
                       const std::function<void(double)>& fraction,
                       std::vector<Point> oriented = {}, std::vector<Point>* edge_points = nullptr);
 
+// The points edge_samples.h adds on the sharp edges and corners of samples
+// that lie on their faces (clean ones, after outlier removal alone), found
+// among each sample's `neighbors` nearest as smooth_samples' last round
+// finds them, spaced half a spacing apart. `oriented`: as for smooth_samples.
+std::vector<Point> edge_points_of_clean_samples(const std::vector<Point>& samples,
+                                                unsigned neighbors, std::vector<Point> oriented,
+                                                const std::function<void(double)>& fraction);
+
 }  // namespace powercrust::internal

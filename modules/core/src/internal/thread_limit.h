@@ -2,22 +2,27 @@
 #pragma once
 // Options::threads for CGAL's parallel algorithms (those called with
 // CGAL::Parallel_if_available_tag, run by oneTBB when the build has it).
+#include <algorithm>
 #include <memory>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
+#include <tbb/info.h>
 #endif
 
 namespace powercrust::internal {
 
 // Caps the worker threads while it lives; 0 leaves all hardware threads.
+// A cap above the hardware's threads is lowered to it: oneTBB runs no more
+// anyway, and warns on stderr when asked to (the library never prints).
 class ThreadLimit {
  public:
   explicit ThreadLimit(unsigned threads) {
 #ifdef CGAL_LINKED_WITH_TBB
+    const unsigned hardware = unsigned(std::max(1, tbb::info::default_concurrency()));
     if (threads > 0)
       control_ = std::make_unique<tbb::global_control>(
-          tbb::global_control::max_allowed_parallelism, threads);
+          tbb::global_control::max_allowed_parallelism, std::min(threads, hardware));
 #else
     (void)threads;
 #endif
