@@ -75,7 +75,11 @@ std::vector<std::string> practical_part_report(const Result& r) {
   const Options& o = r.options_used;
   std::vector<std::string> lines;
   if (r.noise.measured) lines.push_back(noise_estimate_line(r));
-  if (o.outlier_factor > 0)
+  // Without smoothing, the edge points come with the outlier removal.
+  if (o.outlier_factor > 0 && o.smoothing_neighbors == 0 && s.edge_samples_added > 0)
+    lines.push_back(line("outliers          %zu samples removed; %zu added on sharp edges",
+                         s.outliers_removed, s.edge_samples_added));
+  else if (o.outlier_factor > 0)
     lines.push_back(line("outliers          %zu samples removed", s.outliers_removed));
   if (o.smoothing_neighbors > 0) {
     char text[160];
