@@ -151,6 +151,26 @@ void look_wider_at_corners(const std::vector<Point>& samples, const std::vector<
   });
 }
 
+// Each sample's edge proposal (edge_samples.h), from its neighbours
+// `nearest` and, where its edge ran out, from more (look_wider_at_corners).
+std::vector<std::optional<EdgeProposal>> edge_candidates(
+    const std::vector<Point>& samples, const std::vector<std::vector<Index>>& nearest,
+    const std::vector<Index>& order, unsigned neighbors, const std::vector<Point>& normals,
+    const std::vector<Point>& oriented, SampleNoise noise, double from, double to,
+    const std::function<void(double)>& fraction) {
+  const std::size_t n = samples.size();
+  std::vector<std::optional<EdgeProposal>> candidates(n);
+  std::vector<std::uint8_t> runs_out(n, 0);
+  parallel_blocks(n, kSmoothingBlock, from, to, fraction, [&](std::size_t j) {
+    const Index i = order[j];
+    bool out = false;
+    candidates[i] = edge_point(samples, nearest[i], normals, oriented, &out, noise);
+    runs_out[i] = out;
+  });
+  look_wider_at_corners(samples, order, neighbors, normals, oriented, runs_out, noise, candidates);
+  return candidates;
+}
+
 }  // namespace
 
 // Jet smoothing at degree 2 (as CGAL::jet_smooth_point_set), on all
@@ -182,7 +202,7 @@ double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned 
   // every round's queries and its tree (nearest_samples.h).
   const std::vector<Index> order = spatial_order(samples);
   // The last round's jets, which the samples end on, say where the edges are.
-  std::vector<std::optional<EdgeProposal>> edge_candidates(edge_points ? n : 0);
+  std::vector<std::optional<EdgeProposal>> candidates;
   bool holding = false;
   for (unsigned round = 0; round < rounds; ++round) {
     const double from = double(round) / rounds, mid = (round + 0.5) / rounds,
@@ -199,22 +219,18 @@ double smooth_samples(std::vector<Point>& samples, unsigned neighbors, unsigned 
                  normals);
     if (round == 0) oriented = facing_normals(std::move(oriented), nearest);
     const bool edges = edge_points && round + 1 == rounds;
-    std::vector<std::uint8_t> runs_out(edges ? n : 0, 0);
-    parallel_blocks(n, kSmoothingBlock, mid, to, fraction, [&](std::size_t j) {
+    const double smoothed_at = edges ? 0.5 * (mid + to) : to;
+    parallel_blocks(n, kSmoothingBlock, mid, smoothed_at, fraction, [&](std::size_t j) {
       const Index i = order[j];
       next[i] = smoothed(samples, nearest[i], normals, oriented);
       if (holding) next[i] = within_edges(samples, nearest[i], normals, oriented, next[i]);
-      if (!edges) return;
-      bool out = false;
-      edge_candidates[i] = edge_point(samples, nearest[i], normals, oriented, &out);
-      runs_out[i] = out;
     });
     if (edges)
-      look_wider_at_corners(samples, order, neighbors, normals, oriented, runs_out,
-                            SampleNoise::Smoothed, edge_candidates);
+      candidates = edge_candidates(samples, nearest, order, neighbors, normals, oriented,
+                                   SampleNoise::Smoothed, smoothed_at, to, fraction);
     samples.swap(next);
   }
-  if (edge_points) *edge_points = spaced_edge_points(samples, nearest, edge_candidates);
+  if (edge_points) *edge_points = spaced_edge_points(samples, nearest, candidates);
   double shift = 0;
   for (std::size_t i = 0; i < n; ++i) shift += (samples[i] - original[i]).norm();
   return shift / double(n);
@@ -236,16 +252,8 @@ std::vector<Point> edge_points_of_clean_samples(const std::vector<Point>& sample
   edge_normals(samples, nearest, order, normal_neighbours(probed_level(samples, nearest), neighbors),
                0.5, fraction, normals);
   oriented = facing_normals(std::move(oriented), nearest);
-  std::vector<std::optional<EdgeProposal>> candidates(n);
-  std::vector<std::uint8_t> runs_out(n, 0);
-  parallel_blocks(n, kSmoothingBlock, 0.5, 0.9, fraction, [&](std::size_t j) {
-    const Index i = order[j];
-    bool out = false;
-    candidates[i] = edge_point(samples, nearest[i], normals, oriented, &out, SampleNoise::OnFaces);
-    runs_out[i] = out;
-  });
-  look_wider_at_corners(samples, order, neighbors, normals, oriented, runs_out,
-                        SampleNoise::OnFaces, candidates);
+  const auto candidates = edge_candidates(samples, nearest, order, neighbors, normals, oriented,
+                                          SampleNoise::OnFaces, 0.5, 0.9, fraction);
   return spaced_edge_points(samples, nearest, candidates);
 }
 
