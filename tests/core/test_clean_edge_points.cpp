@@ -23,21 +23,6 @@
 namespace powercrust::test {
 namespace {
 
-// The signed distance to the cube [-1, 1]^3, negative inside.
-double cube_distance(const Point& p) {
-  const Point q = p.cwiseAbs() - Point::Ones();
-  return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
-}
-
-// The signed distance to the cube with the cylinder of radius 0.5 on z
-// from 1 to 2 standing on it (sampled_cylinder_on_cube).
-double cylinder_on_cube_distance(const Point& p) {
-  const double radial = std::hypot(p.x(), p.y()) - 0.5, axial = std::abs(p.z() - 1.5) - 0.5;
-  const double cylinder = std::hypot(std::max(radial, 0.0), std::max(axial, 0.0)) +
-                          std::min(std::max(radial, axial), 0.0);
-  return std::min(cube_distance(p), cylinder);
-}
-
 struct EdgeCase {
   const char* name;
   SharpShape (*sample)(std::size_t, unsigned);
@@ -55,7 +40,7 @@ TEST_P(CleanEdgePoints, KeepTheEdgesOfCleanSamplesWithOutliers) {
   const Result r = reconstruct(shape.samples);
   const DistanceStats edges = distances(shape.edge_points, MeshDistance(triangulate(r.crust)));
   double farthest = 0;
-  for (const Point& v : r.crust.vertices) farthest = std::max(farthest, std::abs(c.distance(v)));
+  for (const Point& v : r.crust.vertices) farthest = std::max(farthest, c.distance(v));
   const SurfaceTopology t = check_surface(r.crust.faces, r.crust.vertices.size());
   std::printf("  %s seed %u: %zu outliers removed, %zu edge points added; edge -> crust mean "
               "%.3f, worst %.3f spacings (%.3f%% of the diagonal); farthest crust vertex %.3f%%\n",
@@ -79,12 +64,12 @@ const double kCylinderOnCubeDiagonal = std::sqrt(2 * 2 + 2 * 2 + 3 * 3.0);
 
 INSTANTIATE_TEST_SUITE_P(
     Outliers, CleanEdgePoints,
-    testing::Values(EdgeCase{"cube", sampled_cube, cube_distance, kCubeDiagonal, 31},
-                    EdgeCase{"cube", sampled_cube, cube_distance, kCubeDiagonal, 32},
+    testing::Values(EdgeCase{"cube", sampled_cube, distance_to_cube, kCubeDiagonal, 31},
+                    EdgeCase{"cube", sampled_cube, distance_to_cube, kCubeDiagonal, 32},
                     EdgeCase{"cylinder_on_cube", sampled_cylinder_on_cube,
-                             cylinder_on_cube_distance, kCylinderOnCubeDiagonal, 33},
+                             distance_to_cylinder_on_cube, kCylinderOnCubeDiagonal, 33},
                     EdgeCase{"cylinder_on_cube", sampled_cylinder_on_cube,
-                             cylinder_on_cube_distance, kCylinderOnCubeDiagonal, 34}),
+                             distance_to_cylinder_on_cube, kCylinderOnCubeDiagonal, 34}),
     [](const testing::TestParamInfo<EdgeCase>& info) {
       return std::string(info.param.name) + "_seed" + std::to_string(info.param.seed);
     });

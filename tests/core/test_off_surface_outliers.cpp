@@ -20,26 +20,6 @@
 namespace powercrust::test {
 namespace {
 
-// The distance from p to the surface of the cube [-1, 1]^3.
-double to_cube(const Point& p) {
-  const Point outside = (p.cwiseAbs().array() - 1.0).max(0.0).matrix();
-  if (outside.squaredNorm() > 0) return outside.norm();
-  return 1.0 - p.cwiseAbs().maxCoeff();
-}
-
-// The distance from p to the surface of sampled_cylinder_on_cube's solid:
-// the union of the cube and the cylinder of radius 0.5 on z from 1 to 2.
-double to_cylinder_on_cube(const Point& p) {
-  const double r = std::hypot(p.x(), p.y());
-  const double radial = r - 0.5, axial = std::abs(p.z() - 1.5) - 0.5;
-  const double cylinder = std::hypot(std::max(radial, 0.0), std::max(axial, 0.0)) +
-                          std::min(std::max(radial, axial), 0.0);
-  const Point q = p.cwiseAbs() - Point::Ones();
-  const double cube =
-      q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);  // signed, negative inside
-  return std::abs(std::min(cube, cylinder));
-}
-
 struct Flagged {
   std::size_t outliers = 0, off_by_a_spacing = 0, of_them_flagged = 0, samples_flagged = 0;
 };
@@ -84,12 +64,12 @@ void expect_found(const char* name, const Flagged& f) {
 }
 
 TEST(OffSurfaceOutliers, GoFromACleanCubeWhoseSamplesAlmostAllStay) {
-  expect_found("cube 20k", flag(sampled_cube(20000, 31), to_cube, 200, 32));
+  expect_found("cube 20k", flag(sampled_cube(20000, 31), distance_to_cube, 200, 32));
 }
 
 TEST(OffSurfaceOutliers, GoFromACleanCylinderOnACubeWhoseSamplesAlmostAllStay) {
   expect_found("cylinder on a cube 20k",
-               flag(sampled_cylinder_on_cube(20000, 33), to_cylinder_on_cube, 200, 34));
+               flag(sampled_cylinder_on_cube(20000, 33), distance_to_cylinder_on_cube, 200, 34));
 }
 
 }  // namespace

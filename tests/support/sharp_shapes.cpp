@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sharp_shapes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -99,6 +100,23 @@ SharpShape sampled_plates(double half, std::size_t n, unsigned seed) {
     s.samples.push_back(p);
   }
   return s;
+}
+
+namespace {
+// Signed, negative inside.
+double signed_distance_to_cube(const Point& p) {
+  const Point q = p.cwiseAbs() - Point::Ones();
+  return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+}
+}  // namespace
+
+double distance_to_cube(const Point& p) { return std::abs(signed_distance_to_cube(p)); }
+
+double distance_to_cylinder_on_cube(const Point& p) {
+  const double radial = std::hypot(p.x(), p.y()) - 0.5, axial = std::abs(p.z() - 1.5) - 0.5;
+  const double cylinder = std::hypot(std::max(radial, 0.0), std::max(axial, 0.0)) +
+                          std::min(std::max(radial, axial), 0.0);
+  return std::abs(std::min(signed_distance_to_cube(p), cylinder));
 }
 
 }  // namespace powercrust::test

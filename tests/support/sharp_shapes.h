@@ -28,4 +28,11 @@ SharpShape sampled_cylinder_on_cube(std::size_t n, unsigned seed);
 // plates, cut to size): two solids whose balls are about 0.02 across.
 SharpShape sampled_plates(double half, std::size_t n, unsigned seed);
 
+// The distance from p to the surface of sampled_cube's solid.
+double distance_to_cube(const Point& p);
+
+// The distance from p to the surface of sampled_cylinder_on_cube's solid:
+// the union of the cube and the cylinder.
+double distance_to_cylinder_on_cube(const Point& p);
+
 }  // namespace powercrust::test

@@ -207,7 +207,7 @@ void denoise_samples(PreparedSamples& prepared, const NearestSamples& tree, cons
     // samples the planes of locally clean patches mislead (Berger lord_quas,
     // level 0.23: 31 more samples flagged and a handle, genus 0 -> 1).
     const bool off_surface = o.smoothing_neighbors == 0 && o.noise_lambda == 0;
-    const double found = off_surface ? 0.4 * split : split, off = off_surface ? 0.8 : split;
+    const double found = off_surface ? 0.4 * split : split, off = off_surface ? 0.8 * split : split;
     outlier = find_outlier_samples(prepared.samples, tree, o.outlier_factor, part(0.0, found));
     if (off_surface) flag_off_surface_samples(prepared.samples, tree, outlier, part(found, off));
     kept = drop_outliers(prepared, outlier, stats);

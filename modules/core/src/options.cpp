@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -6,7 +7,19 @@
 #include "powercrust/options.h"
 #include "powercrust/progress.h"
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/info.h>
+#endif
+
 namespace powercrust {
+
+unsigned worker_threads(unsigned threads) {
+#ifdef CGAL_LINKED_WITH_TBB
+  return std::min(threads, unsigned(std::max(1, tbb::info::default_concurrency())));
+#else
+  return threads;
+#endif
+}
 
 void validate(const Options& o) {
   if (!(o.box_scale > 1.0) || !std::isfinite(o.box_scale))

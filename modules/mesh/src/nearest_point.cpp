@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "nearest_point.h"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -9,22 +8,22 @@
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include "powercrust/options.h"
+
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
-#include <tbb/info.h>
 #endif
 
 namespace powercrust::mesh::internal {
 namespace {
 
 #ifdef CGAL_LINKED_WITH_TBB
-// The arena's threads for a cap of `threads` (0: all): at most the
-// hardware's, above which oneTBB runs no more anyway and warns on stderr.
+// The arena's threads for a cap of `threads` (0: all, worker_threads).
 inline int arena_threads(unsigned threads) {
-  const int hardware = std::max(1, tbb::info::default_concurrency());
-  return threads > 0 ? std::min(static_cast<int>(threads), hardware) : tbb::task_arena::automatic;
+  const unsigned workers = worker_threads(threads);
+  return workers > 0 ? static_cast<int>(workers) : tbb::task_arena::automatic;
 }
 #endif
 

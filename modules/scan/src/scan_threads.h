@@ -6,27 +6,26 @@
 // caller combines the slots in index order, so the result is the same for
 // any thread count. Progress is reported by the caller, between loops, on
 // its own thread.
-#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <utility>
 #include <vector>
 
+#include "powercrust/options.h"
+
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_pipeline.h>
 #include <tbb/task_arena.h>
-#include <tbb/info.h>
 #endif
 
 namespace powercrust::scan {
 
 #ifdef CGAL_LINKED_WITH_TBB
-// The arena's threads for a cap of `threads` (0: all): at most the
-// hardware's, above which oneTBB runs no more anyway and warns on stderr.
+// The arena's threads for a cap of `threads` (0: all, worker_threads).
 inline int arena_threads(unsigned threads) {
-  const int hardware = std::max(1, tbb::info::default_concurrency());
-  return threads > 0 ? std::min(static_cast<int>(threads), hardware) : tbb::task_arena::automatic;
+  const unsigned workers = worker_threads(threads);
+  return workers > 0 ? static_cast<int>(workers) : tbb::task_arena::automatic;
 }
 #endif
 

@@ -280,6 +280,11 @@ void enable_noise_handling(Options& options, double lambda = 0.2);
 // Throws powercrust::Error naming the first field out of its range.
 void validate(const Options& options);
 
+// The oneTBB workers that Options::threads = `threads` runs on: at most the
+// hardware's threads, above which oneTBB runs no more anyway and warns on
+// stderr when asked to; 0 (all of them) stays 0.
+unsigned worker_threads(unsigned threads);
+
 // Options::NormalUse by name, as the apps and Python spell it: "auto", "on",
 // "off". normal_use_from_name throws powercrust::Error on any other name.
 const char* normal_use_name(Options::NormalUse use);

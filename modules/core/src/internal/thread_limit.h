@@ -2,12 +2,12 @@
 #pragma once
 // Options::threads for CGAL's parallel algorithms (those called with
 // CGAL::Parallel_if_available_tag, run by oneTBB when the build has it).
-#include <algorithm>
 #include <memory>
+
+#include "powercrust/options.h"
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
-#include <tbb/info.h>
 #endif
 
 namespace powercrust::internal {
@@ -19,10 +19,9 @@ class ThreadLimit {
  public:
   explicit ThreadLimit(unsigned threads) {
 #ifdef CGAL_LINKED_WITH_TBB
-    const unsigned hardware = unsigned(std::max(1, tbb::info::default_concurrency()));
     if (threads > 0)
       control_ = std::make_unique<tbb::global_control>(
-          tbb::global_control::max_allowed_parallelism, std::min(threads, hardware));
+          tbb::global_control::max_allowed_parallelism, worker_threads(threads));
 #else
     (void)threads;
 #endif
