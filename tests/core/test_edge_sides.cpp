@@ -239,6 +239,37 @@ TEST(EdgeSamples, TheSmoothingLinesANoisyCubesEdgesWithPoints) {
   EXPECT_LT(double(far_off), 0.01 * double(added.size()));
 }
 
+// The smoothing rounds a noisy cube's corners about two spacings deep, so
+// that the sides of the samples there mix the faces with the rounding and
+// their planes are not flat: the corners are looked at again among more
+// neighbours, whose faces reach past the rounding (edge_samples.h
+// Search::RoundedCorner). Every corner must get a point within 0.75
+// spacings (measured: the farthest 0.51; before that second look, 10 of
+// the 32 had none within half a spacing, the farthest 1.29).
+TEST(EdgeSamples, TheSmoothingPutsPointsOnANoisyCubesCorners) {
+  std::size_t reached = 0, corners = 0;
+  double worst = 0;
+  for (unsigned seed : {51u, 53u, 55u, 57u}) {
+    NoisyCube c = noisy_cube(seed);
+    const double spacing = c.clean.spacing();
+    std::vector<Point> added;
+    internal::smooth_samples(c.samples, kNeighbours, 2, {}, [](double) {}, {}, &added);
+    for (int k = 0; k < 8; ++k) {
+      const Point corner((k & 1) ? 1 : -1, (k & 2) ? 1 : -1, (k & 4) ? 1 : -1);
+      double nearest = INFINITY;
+      for (const Point& q : added) nearest = std::min(nearest, (q - corner).norm());
+      for (const Point& q : c.samples) nearest = std::min(nearest, (q - corner).norm());
+      worst = std::max(worst, nearest / spacing);
+      reached += nearest <= 0.75 * spacing;
+      ++corners;
+    }
+  }
+  std::printf("  4 noisy cubes 20k, smoothed: %zu of %zu corners with a point within 0.75 "
+              "spacings; the farthest corner's nearest point %.2f spacings away\n",
+              reached, corners, worst);
+  EXPECT_EQ(reached, corners);
+}
+
 // Noise of about a spacing leaves samples smoothed onto one face beyond
 // the plane of the other, past the edge, where the crust then bulges; the
 // smoothing moves them back onto the edge (edge_samples.h within_edges).

@@ -31,6 +31,12 @@ constexpr double kTrimResiduals = 2.0;
 // noise of 0.2% of the diagonal); beyond 2 the faces' planes are
 // extrapolated over more than their own width.
 constexpr double kEdgeReach = 2.0;
+// The wider look (Search::RoundedCorner) at a corner that the smoothing rounded:
+// kCornerNeighbours times the neighbours reach past the rounding, about
+// two spacings deep under noise of 0.2% of the diagonal, onto the flat
+// parts of the faces, so their planes are extrapolated over less than
+// their own width up to 3 spacings away.
+constexpr double kWideReach = 3.0;
 // Proposals within kEdgeGap spacings of a kept proposal, or kSampleGap of
 // a sample, add nothing the crust can use: they are dropped. A sample
 // half a spacing from an edge still lets the crust cut it.
@@ -339,26 +345,32 @@ std::vector<Point> thinned(const std::vector<std::pair<Point, double>>& proposed
 std::optional<EdgeProposal> edge_point(const std::vector<Point>& samples,
                                        const std::vector<Index>& nearest,
                                        const std::vector<Point>& normals,
-                                       const std::vector<Point>& oriented, bool* runs_out,
-                                       SampleNoise noise) {
-  if (runs_out) *runs_out = false;
+                                       const std::vector<Point>& oriented, Search* wider,
+                                       SampleNoise noise, Search search) {
+  if (wider) *wider = Search::Near;
   if (!turns_away(nearest, normals)) return std::nullopt;
-  const Sides found = sides_of(samples, nearest, normals, oriented, FacePlanes::Fitted, noise);
+  const bool rounded = search == Search::RoundedCorner;
+  const Sides found = sides_of(samples, nearest, normals, oriented, FacePlanes::Fitted,
+                               rounded ? SampleNoise::OnFaces : noise);
   const auto& faces = found.faces;
-  if (faces.size() < 2) return std::nullopt;
+  if (faces.size() < (rounded ? 3u : 2u)) return std::nullopt;
   const Point& p = samples[nearest[0]];
-  const double own_spacing = spacing(samples, nearest), reach = kEdgeReach * own_spacing;
+  const double own_spacing = spacing(samples, nearest),
+               reach = (rounded ? kWideReach : kEdgeReach) * own_spacing;
   const std::optional<Point> meeting = meeting_point(faces, p, faces[0].scale);
   if (!meeting || (*meeting - p).norm() > reach) return std::nullopt;
   for (std::size_t s = 1; s < faces.size(); ++s)
     if (nearest_distance(samples, found.members[s], *meeting) > reach) return std::nullopt;
   for (const LocalQuadric& face : faces)
-    if (face.rms_residual > kMostFaceResidual * own_spacing) return std::nullopt;
+    if (face.rms_residual > kMostFaceResidual * own_spacing) {
+      if (wider) *wider = Search::RoundedCorner;
+      return std::nullopt;
+    }
   if (faces.size() == 2) {
     const Point along = faces[0].frame.col(0).cross(faces[1].frame.col(0)).normalized();
     for (const auto& side : found.members)
       if (!edge_goes_on(samples, side, *meeting, along, kEdgeAhead * own_spacing)) {
-        if (runs_out) *runs_out = true;
+        if (wider) *wider = Search::PastEdgeEnd;
         return std::nullopt;
       }
   }

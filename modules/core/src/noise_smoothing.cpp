@@ -132,27 +132,29 @@ Point smoothed(const std::vector<Point>& samples, const std::vector<Index>& near
   return (onto - p).norm() > kOutlierResiduals * all.rms_residual ? onto : p;
 }
 
-// The edge points of the samples whose edge ran out (edge_samples.h),
-// looked for again among kCornerNeighbours times as many neighbours.
+// The edge points of the samples whose first look said to look wider
+// (edge_samples.h), looked for again among kCornerNeighbours times as
+// many neighbours.
 void look_wider_at_corners(const std::vector<Point>& samples, const std::vector<Index>& order,
                            unsigned neighbors, const std::vector<Point>& normals,
-                           const std::vector<Point>& oriented,
-                           const std::vector<std::uint8_t>& runs_out, SampleNoise noise,
+                           const std::vector<Point>& oriented, const std::vector<Search>& wider,
+                           SampleNoise noise,
                            std::vector<std::optional<EdgeProposal>>& candidates) {
   std::vector<Index> ends;
   for (Index i : order)
-    if (runs_out[i]) ends.push_back(i);
+    if (wider[i] != Search::Near) ends.push_back(i);
   if (ends.empty()) return;
   const NearestSamples tree(samples);
   parallel_range(0, ends.size(), [&](std::size_t k) {
     const Index i = ends[k];
     candidates[i] = edge_point(samples, tree.of(i, kCornerNeighbours * neighbors), normals,
-                               oriented, nullptr, noise);
+                               oriented, nullptr, noise, wider[i]);
   });
 }
 
 // Each sample's edge proposal (edge_samples.h), from its neighbours
-// `nearest` and, where its edge ran out, from more (look_wider_at_corners).
+// `nearest` and, where the first look says so, from more
+// (look_wider_at_corners).
 std::vector<std::optional<EdgeProposal>> edge_candidates(
     const std::vector<Point>& samples, const std::vector<std::vector<Index>>& nearest,
     const std::vector<Index>& order, unsigned neighbors, const std::vector<Point>& normals,
@@ -160,14 +162,12 @@ std::vector<std::optional<EdgeProposal>> edge_candidates(
     const std::function<void(double)>& fraction) {
   const std::size_t n = samples.size();
   std::vector<std::optional<EdgeProposal>> candidates(n);
-  std::vector<std::uint8_t> runs_out(n, 0);
+  std::vector<Search> wider(n, Search::Near);
   parallel_blocks(n, kSmoothingBlock, from, to, fraction, [&](std::size_t j) {
     const Index i = order[j];
-    bool out = false;
-    candidates[i] = edge_point(samples, nearest[i], normals, oriented, &out, noise);
-    runs_out[i] = out;
+    candidates[i] = edge_point(samples, nearest[i], normals, oriented, &wider[i], noise);
   });
-  look_wider_at_corners(samples, order, neighbors, normals, oriented, runs_out, noise, candidates);
+  look_wider_at_corners(samples, order, neighbors, normals, oriented, wider, noise, candidates);
   return candidates;
 }
 

@@ -37,16 +37,29 @@ struct EdgeProposal {
 // all go; one trim left a clean cube's corner points 0.01 (a third of a
 // spacing) off the corners.
 enum class SampleNoise { Smoothed, OnFaces };
+// Near: `nearest` are the smoothing's neighbours. The other two look
+// again among kCornerNeighbours times as many, where the first look said
+// so (`wider`):
+//  - PastEdgeEnd: an edge was found that stops short of the point, as next
+//    to a corner whose third face has too few samples among `nearest`;
+//  - RoundedCorner: the faces found are not flat there, as around a corner
+//    that the smoothing rounded, whose samples' sides mix the faces with
+//    the rounding. The faces' planes are then trimmed as on clean faces,
+//    the point may lie three spacings away, and only a corner (three
+//    faces) is taken: an edge whose faces are not flat next to it is a
+//    rounded part of a scan as often as an edge (Berger anchor took one
+//    loop more with edges too).
+// 20k cube, noise of 0.2% of the diagonal and 1% outliers, 6 seeds: the
+// crust 0.84-1.31% of the diagonal from the true surface (worst at the
+// corners) without the RoundedCorner look, 0.74-1.04% with it.
+enum class Search { Near, PastEdgeEnd, RoundedCorner };
 std::optional<EdgeProposal> edge_point(const std::vector<Point>& samples,
                                        const std::vector<Index>& nearest,
                                        const std::vector<Point>& normals,
                                        const std::vector<Point>& oriented,
-                                       bool* runs_out = nullptr,
-                                       SampleNoise noise = SampleNoise::Smoothed);
-// With runs_out, *runs_out says whether an edge was found that stops
-// short of the point, as next to a corner whose third face has too few
-// samples among `nearest`: worth another look with more neighbours
-// (kCornerNeighbours times as many).
+                                       Search* wider = nullptr,
+                                       SampleNoise noise = SampleNoise::Smoothed,
+                                       Search search = Search::Near);
 constexpr unsigned kCornerNeighbours = 3;
 
 // q, where the smoothing moved sample nearest[0], moved onto the edge or
