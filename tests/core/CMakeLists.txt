@@ -19,7 +19,8 @@ powercrust_add_test(core_tests
   test_label_settling.cpp
   test_normal_evidence.cpp
   test_off_surface_outliers.cpp
-  test_clean_edge_points.cpp)
+  test_clean_edge_points.cpp
+  test_edge_point_poles.cpp)
 target_link_libraries(core_tests PRIVATE powercrust_test_support PowerCrust::core)
 # test_triangle_intersections checks an internal step against CGAL directly.
 target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/modules/core/src)

@@ -322,7 +322,7 @@ void index_pole_samples(PoleSet& poles) {
 
 PoleSet compute_poles(const std::vector<Point>& samples, const Eigen::AlignedBox3d& bounds,
                       const Options& options, const ProgressCallback& progress,
-                      EarlyDelaunay* early) {
+                      EarlyDelaunay* early, const std::vector<std::uint8_t>& constructed) {
   SpatialSamples spatial;
   VoronoiVertices vv;
   {
@@ -335,7 +335,7 @@ PoleSet compute_poles(const std::vector<Point>& samples, const Eigen::AlignedBox
     report(progress, Phase::Poles, 0.4);
   }  // the triangulation is no longer needed: its memory goes before the poles'
   report(progress, Phase::Poles, 0.45);
-  const SamplePoles chosen = choose_sample_poles(spatial, vv, options, progress);
+  const SamplePoles chosen = choose_sample_poles(spatial, vv, options, constructed, progress);
   report(progress, Phase::Poles, 0.8);
   PoleSet poles = gather_poles(samples, spatial, vv, chosen.cells, progress);
   poles.delaunay_cells = vv.size();

@@ -228,6 +228,14 @@ void denoise_samples(PreparedSamples& prepared, const NearestSamples& tree, cons
   report(Phase::Denoising, 1.0);
 }
 
+std::vector<std::uint8_t> constructed_samples(const PreparedSamples& prepared) {
+  std::vector<std::uint8_t> constructed(prepared.samples.size(), 1);
+  for (Index s : prepared.input_to_sample)
+    if (s != kNoSample) constructed[s] = 0;
+  if (std::find(constructed.begin(), constructed.end(), 1) == constructed.end()) return {};
+  return constructed;
+}
+
 PreparedSamples prepare_samples(const std::vector<Point>& points) {
   require_finite(points);
   PreparedSamples out;

@@ -38,26 +38,54 @@ RankCells rank_cells(const VoronoiVertices& vv, std::size_t n) {
   return rc;
 }
 
+// An added point's inner pole lies within 60 degrees of its neighbours'
+// side: at a cube's corner that side is the diagonal inwards, at an edge
+// the bisector, and the wedge of the cell outside is 90 degrees or more
+// away from either. Measured on 20k noisy cubes with outliers: 84-87% of
+// the added points then have an inner pole inside, against 18-20%.
+constexpr double kInwardCos = 0.5;
+
 // The work of one sample, by rank.
 class SampleWork {
  public:
   SampleWork(const SpatialSamples& samples, const VoronoiVertices& vv, const RankCells& rc,
-             const Options& options)
-      : pos_(samples.positions), vv_(vv), rc_(rc), options_(options) {}
+             const Options& options, const std::vector<std::uint8_t>& constructed)
+      : pos_(samples.positions), vv_(vv), rc_(rc), options_(options) {
+    // Only under the skinnyness test (noisy samples). Among clean samples
+    // with outliers the added points fill gaps between exact edge samples,
+    // and inner poles there let Fig. 8's inner label spread onto the small
+    // outside balls of those samples (20k cylinder on a cube, ctest
+    // CleanEdgePoints seed 34: a crust vertex 1.9% of the diagonal out, at
+    // an outlier the removal left, against under 1%).
+    if (constructed.empty() || options.noise_lambda <= 0) return;
+    constructed_.resize(pos_.size());
+    for (std::size_t r = 0; r < pos_.size(); ++r)
+      constructed_[r] = constructed[samples.sample_of_rank[r]];
+  }
 
   void operator()(std::size_t r, std::array<std::int32_t, 2>& chosen,
                   std::array<std::int32_t, 2>& kept, double& spacing) const {
-    kept = chosen = choose_poles(r);
+    bool inward = false;
+    kept = chosen = choose_poles(r, inward);
     spacing = nearest_sample_distance(r);
-    if (options_.noise_lambda > 0 && chosen[0] != kNoPole)
+    if (options_.noise_lambda > 0 && chosen[0] != kNoPole && !inward)
       apply_noise_test(r, skinny_lfs_bound(r, chosen), kept);
   }
 
  private:
+  bool is_constructed(std::size_t r) const { return !constructed_.empty() && constructed_[r]; }
+
   // The farthest Voronoi vertex of the sample (first pole), then the
   // farthest with a negative dot product against the first (second pole);
-  // of equally far ones, the first in CGAL's order.
-  std::array<std::int32_t, 2> choose_poles(std::size_t r) const {
+  // of equally far ones, the first in CGAL's order. An added edge or
+  // corner point's cell is a wide wedge or cone on the side away from its
+  // neighbours, about perpendicular there to the first pole, so under
+  // noise the paper's second pole is as often another vertex of that
+  // wedge, both poles lie outside, and the crust cuts the edge off. Its
+  // second pole is looked for within kInwardCos of its neighbours' side
+  // first (`inward`: then the skinnyness test, whose LFS bound assumes a
+  // smooth surface, does not apply), then anywhere on that side.
+  std::array<std::int32_t, 2> choose_poles(std::size_t r, bool& inward) const {
     const Point& s = pos_[r];
     std::array<std::int32_t, 2> best{kNoPole, kNoPole};
     double best_d2 = -1.0;
@@ -67,16 +95,48 @@ class SampleWork {
       if (d2 > best_d2) best_d2 = d2, best[0] = c;
     }
     if (best[0] == kNoPole) return best;
-    best_d2 = -1.0;
-    const Point& p1 = vv_.centers[best[0]];
+    const Point away = vv_.centers[best[0]] - s;
+    const Point side = is_constructed(r) ? neighbours_side(r) : Point::Zero();
+    if (side.squaredNorm() > 0) {
+      best[1] = second_pole(r, away, side.normalized(), kInwardCos);
+      if ((inward = best[1] != kNoPole)) return best;
+      best[1] = second_pole(r, away, side.normalized(), 0.0);
+      if (best[1] != kNoPole) return best;
+    }
+    best[1] = second_pole(r, away, Point::Zero(), 0.0);
+    return best;
+  }
+
+  // The farthest Voronoi vertex v with (v - s).away < 0 and, unless `side`
+  // is zero, an angle to the unit vector `side` with a cosine above min_cos.
+  std::int32_t second_pole(std::size_t r, const Point& away, const Point& side,
+                           double min_cos) const {
+    const Point& s = pos_[r];
+    std::int32_t best = kNoPole;
+    double best_d2 = -1.0;
     for (std::size_t k = rc_.begin(r); k < rc_.end(r); ++k) {
       const std::int32_t c = rc_.cells[k];
-      const Point& v = vv_.centers[c];
-      if ((v - s).dot(p1 - s) >= 0) continue;
-      const double d2 = (v - s).squaredNorm();
-      if (d2 > best_d2) best_d2 = d2, best[1] = c;
+      const Point v = vv_.centers[c] - s;
+      const double d2 = v.squaredNorm();
+      if (v.dot(away) >= 0) continue;
+      if (!side.isZero() && v.dot(side) <= min_cos * std::sqrt(d2)) continue;
+      if (d2 > best_d2) best_d2 = d2, best = c;
     }
     return best;
+  }
+
+  // The sum of the unit vectors to the sample's Delaunay neighbours, each
+  // counted once per cell they share.
+  Point neighbours_side(std::size_t r) const {
+    Point sum = Point::Zero();
+    const Point& p = pos_[r];
+    for (std::size_t k = rc_.begin(r); k < rc_.end(r); ++k)
+      for (std::int32_t t : vv_.ranks[rc_.cells[k]]) {
+        if (t == kCorner || t == static_cast<std::int32_t>(r)) continue;
+        const Point d = pos_[t] - p;
+        sum += d / d.norm();
+      }
+    return sum;
   }
 
   // Over the edges of the sample's cells (CGAL's edge iterator would
@@ -135,19 +195,22 @@ class SampleWork {
   const VoronoiVertices& vv_;
   const RankCells& rc_;
   const Options& options_;
+  std::vector<std::uint8_t> constructed_;  // by rank; empty: none
 };
 
 }  // namespace
 
 SamplePoles choose_sample_poles(const SpatialSamples& samples, const VoronoiVertices& vv,
-                                const Options& options, const ProgressCallback& progress) {
+                                const Options& options,
+                                const std::vector<std::uint8_t>& constructed,
+                                const ProgressCallback& progress) {
   const std::size_t n = samples.sample_of_rank.size();
   const RankCells rc = rank_cells(vv, n);
   SamplePoles out;
   out.chosen.resize(n);
   out.cells.resize(n);
   out.spacing.resize(n);
-  const SampleWork work(samples, vv, rc, options);
+  const SampleWork work(samples, vv, rc, options, constructed);
   ProgressTicker ticker(progress, Phase::Poles, 0.45, 0.8, n, kLoopStride);
   parallel_blocks(n, ticker, [&](std::size_t r) {
     const std::int32_t s = samples.sample_of_rank[r];

@@ -330,7 +330,8 @@ Result reconstruct_with_normals(const std::vector<Point>& points,
   r.stats.duplicates_merged = prepared.duplicates;
 
   const internal::PoleSet poles =
-      internal::compute_poles(prepared.samples, prepared.bounds, used, report, early.get());
+      internal::compute_poles(prepared.samples, prepared.bounds, used, report, early.get(),
+                              internal::constructed_samples(prepared));
   early.reset();
   r.stats.delaunay_cells = poles.delaunay_cells;
   internal::PowerDiagram diagram =

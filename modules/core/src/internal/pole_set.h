@@ -65,10 +65,12 @@ class EarlyDelaunay {
 
 // Delaunay triangulation of samples plus the corners of a box box_scale times
 // the samples' bounding box (or `early`'s, if it triangulated these
-// samples), then the two poles of every sample.
+// samples), then the two poles of every sample. `constructed`: per sample,
+// 1 for an added edge or corner point (constructed_samples), or empty.
 PoleSet compute_poles(const std::vector<Point>& samples, const Eigen::AlignedBox3d& bounds,
                       const Options& options, const ProgressCallback& progress,
-                      EarlyDelaunay* early = nullptr);
+                      EarlyDelaunay* early = nullptr,
+                      const std::vector<std::uint8_t>& constructed = {});
 
 // Fills sample_offsets/samples from sample_poles.
 void index_pole_samples(PoleSet& poles);

@@ -32,4 +32,8 @@ void denoise_samples(PreparedSamples& prepared, const NearestSamples& tree, cons
                      const std::vector<Point>& oriented, Statistics& stats,
                      const ProgressCallback& report);
 
+// Per sample, 1 if no input point maps to it: an edge or corner point the
+// denoising added. Empty if it added none.
+std::vector<std::uint8_t> constructed_samples(const PreparedSamples& prepared);
+
 }  // namespace powercrust::internal

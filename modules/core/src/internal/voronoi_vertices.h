@@ -41,9 +41,14 @@ struct SamplePoles {
 
 // §5.1 and §6.1 per sample: its poles (farthest Voronoi vertex, farthest on
 // the other side), the skinnyness test when options.noise_lambda > 0, and
-// its nearest-sample distance. Runs on the worker threads; the result does
-// not depend on their number. Reports Phase::Poles from 0.45 to 0.8.
+// its nearest-sample distance. Under the skinnyness test, the second pole
+// of a `constructed` sample (an added edge point, by sample index; empty:
+// none) lies on its neighbours' side (pole_choice.cpp).
+// Runs on the worker threads; the result does not depend on their number.
+// Reports Phase::Poles from 0.45 to 0.8.
 SamplePoles choose_sample_poles(const SpatialSamples& samples, const VoronoiVertices& vv,
-                                const Options& options, const ProgressCallback& progress);
+                                const Options& options,
+                                const std::vector<std::uint8_t>& constructed,
+                                const ProgressCallback& progress);
 
 }  // namespace powercrust::internal
