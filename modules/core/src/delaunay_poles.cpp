@@ -141,28 +141,36 @@ K::Point_3 circumcenter(const K::Point_3& p, const K::Point_3& q, const K::Point
 // Every finite cell's circumcentre, computed once and robustly (above).
 // Cells keep CGAL's order, which is also their order in memory (sorting
 // them by sample was measured slower: the cells' reads then jump around).
-// Each cell writes only its own slots.
+// They are read a block of kLoopStride at a time: a handle array for all of
+// them would add 8 bytes a cell to the peak memory, which comes while both
+// the triangulation and these arrays are alive. Each cell writes only its
+// own slots.
 VoronoiVertices voronoi_vertices(const Delaunay& dt, const ProgressCallback& progress) {
-  std::vector<Delaunay::Cell_handle> cells;
-  cells.reserve(dt.number_of_finite_cells());
-  for (auto c : dt.finite_cell_handles()) cells.push_back(c);
-  ProgressTicker ticker(progress, Phase::Poles, 0.0, 0.4, cells.size(), kLoopStride);
+  const std::size_t count = dt.number_of_finite_cells();
+  ProgressTicker ticker(progress, Phase::Poles, 0.0, 0.4, count, kLoopStride);
   VoronoiVertices vv;
-  vv.centers.resize(cells.size());
-  vv.touches_box.resize(cells.size());
-  vv.ranks.resize(cells.size());
-  parallel_blocks(cells.size(), ticker, [&](std::size_t i) {
-    const Delaunay::Cell_handle c = cells[i];
-    const K::Point_3 p = circumcenter(c->vertex(0)->point(), c->vertex(1)->point(),
-                                      c->vertex(2)->point(), c->vertex(3)->point());
-    vv.centers[i] = Point(p.x(), p.y(), p.z());
-    bool corner = false;
-    for (int k = 0; k < 4; ++k) {
-      vv.ranks[i][k] = c->vertex(k)->info();
-      corner |= vv.ranks[i][k] == kCorner;
-    }
-    vv.touches_box[i] = corner;
-  });
+  vv.centers.resize(count);
+  vv.ranks.resize(count);
+  std::vector<Delaunay::Cell_handle> block;
+  block.reserve(kLoopStride);
+  std::size_t begin = 0;
+  const auto compute_block = [&] {
+    parallel_range(0, block.size(), [&](std::size_t j) {
+      const Delaunay::Cell_handle c = block[j];
+      const K::Point_3 p = circumcenter(c->vertex(0)->point(), c->vertex(1)->point(),
+                                        c->vertex(2)->point(), c->vertex(3)->point());
+      vv.centers[begin + j] = Point(p.x(), p.y(), p.z());
+      for (int k = 0; k < 4; ++k) vv.ranks[begin + j][k] = c->vertex(k)->info();
+    });
+    ticker.steps(block.size());
+    begin += block.size();
+    block.clear();
+  };
+  for (auto c : dt.finite_cell_handles()) {
+    block.push_back(c);
+    if (block.size() == kLoopStride) compute_block();
+  }
+  compute_block();
   return vv;
 }
 
@@ -188,7 +196,7 @@ PoleSet gather_poles(const std::vector<Point>& samples, const SpatialSamples& sp
         pole_of_cell[cell] = static_cast<std::int32_t>(poles.centers.size());
         poles.centers.push_back(vv.centers[cell]);
         poles.radii.push_back((vv.centers[cell] - samples[s]).norm());
-        poles.touches_box.push_back(vv.touches_box[cell]);
+        poles.touches_box.push_back(vv.touches_box(cell));
         std::array<std::int32_t, 4> on_ball;
         for (int i = 0; i < 4; ++i)
           on_ball[i] = vv.ranks[cell][i] == kCorner ? kNoPole : spatial.sample_of_rank[vv.ranks[cell][i]];

@@ -160,7 +160,7 @@ class SampleWork {
   // convex hull, whose farthest vertex points at the corner, not along the
   // normal), p2 -> s.
   Point estimated_normal(const Point& s, const std::array<std::int32_t, 2>& poles) const {
-    if (vv_.touches_box[poles[0]] && poles[1] != kNoPole)
+    if (vv_.touches_box(poles[0]) && poles[1] != kNoPole)
       return (s - vv_.centers[poles[1]]).normalized();
     return (vv_.centers[poles[0]] - s).normalized();
   }

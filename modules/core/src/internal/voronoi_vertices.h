@@ -26,10 +26,14 @@ struct SpatialSamples {
 // sample, its pole is the first, as in a pass over CGAL's cells.
 struct VoronoiVertices {
   std::vector<Point> centers;                      // circumcentres
-  std::vector<std::uint8_t> touches_box;           // a vertex is a box corner
   std::vector<std::array<std::int32_t, 4>> ranks;  // vertices in CGAL's order (kCorner = box)
 
   std::size_t size() const { return centers.size(); }
+  // Whether a vertex of cell c is a box corner.
+  bool touches_box(std::size_t c) const {
+    const auto& r = ranks[c];
+    return r[0] == kCorner || r[1] == kCorner || r[2] == kCorner || r[3] == kCorner;
+  }
 };
 
 // Per sample (by sample index, not rank).
