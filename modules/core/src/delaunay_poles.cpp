@@ -77,7 +77,8 @@ Sites make_sites(const std::vector<Point>& samples, const Eigen::AlignedBox3d& b
 // one insertion per point with the last vertex as hint. Written out so that
 // progress is reported (and a cancel can stop it) between insertions; the
 // insertion order, and so the triangulation, stays exactly CGAL's. A
-// sample's vertex gets its rank in that order as info.
+// sample's vertex gets its rank in that order as info (the positions by
+// rank are filled once the triangulation is gone: spatial_positions).
 void triangulate(const std::vector<Point>& samples, const Eigen::AlignedBox3d& bounds,
                  double box_scale, const ProgressCallback& progress, SpatialSamples& spatial,
                  Delaunay& dt) {
@@ -92,8 +93,6 @@ void triangulate(const std::vector<Point>& samples, const Eigen::AlignedBox3d& b
   report(progress, Phase::Delaunay, 0.05);
   spatial.sample_of_rank.clear();
   spatial.sample_of_rank.reserve(samples.size());
-  spatial.positions.clear();
-  spatial.positions.reserve(samples.size());
 
   ProgressTicker ticker(progress, Phase::Delaunay, 0.05, 0.99, order.size(), kInsertStride);
   Delaunay::Vertex_handle hint;
@@ -103,7 +102,6 @@ void triangulate(const std::vector<Point>& samples, const Eigen::AlignedBox3d& b
     if (sample != kCorner) {
       hint->info() = static_cast<std::int32_t>(spatial.sample_of_rank.size());
       spatial.sample_of_rank.push_back(sample);
-      spatial.positions.push_back(samples[sample]);
     } else {
       hint->info() = kCorner;
     }
@@ -136,6 +134,13 @@ K::Point_3 circumcenter(const K::Point_3& p, const K::Point_3& q, const K::Point
   }
   static const CGAL::Robust_circumcenter_filtered_traits_3<K> traits;
   return traits.construct_circumcenter_3_object()(p, q, r, s);
+}
+
+// The samples' positions by rank, for the per-sample passes' nearby reads.
+void spatial_positions(const std::vector<Point>& samples, SpatialSamples& spatial) {
+  spatial.positions.resize(spatial.sample_of_rank.size());
+  for (std::size_t r = 0; r < spatial.sample_of_rank.size(); ++r)
+    spatial.positions[r] = samples[spatial.sample_of_rank[r]];
 }
 
 // Every finite cell's circumcentre, computed once and robustly (above).
@@ -342,6 +347,7 @@ PoleSet compute_poles(const std::vector<Point>& samples, const Eigen::AlignedBox
     vv = voronoi_vertices(*dt, progress);
     report(progress, Phase::Poles, 0.4);
   }  // the triangulation is no longer needed: its memory goes before the poles'
+  spatial_positions(samples, spatial);
   report(progress, Phase::Poles, 0.45);
   const SamplePoles chosen = choose_sample_poles(spatial, vv, options, constructed, progress);
   report(progress, Phase::Poles, 0.8);
