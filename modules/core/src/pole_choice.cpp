@@ -66,8 +66,9 @@ class SampleWork {
   void operator()(std::size_t r, std::array<std::int32_t, 2>& chosen,
                   std::array<std::int32_t, 2>& kept, double& spacing) const {
     bool inward = false;
-    kept = chosen = choose_poles(r, inward);
-    spacing = nearest_sample_distance(r);
+    const FirstPass first = first_pass(r);
+    kept = chosen = choose_poles(r, first.farthest, inward);
+    spacing = first.nearest;
     if (options_.noise_lambda > 0 && chosen[0] != kNoPole && !inward)
       apply_noise_test(r, skinny_lfs_bound(r, chosen), kept);
   }
@@ -75,9 +76,10 @@ class SampleWork {
  private:
   bool is_constructed(std::size_t r) const { return !constructed_.empty() && constructed_[r]; }
 
-  // The farthest Voronoi vertex of the sample (first pole), then the
-  // farthest with a negative dot product against the first (second pole);
-  // of equally far ones, the first in CGAL's order. An added edge or
+  // The farthest Voronoi vertex of the sample (first pole: `farthest`,
+  // from first_pass), then the farthest with a negative dot product against
+  // the first (second pole); of equally far ones, the first in CGAL's
+  // order. An added edge or
   // corner point's cell is a wide wedge or cone on the side away from its
   // neighbours, about perpendicular there to the first pole, so under
   // noise the paper's second pole is as often another vertex of that
@@ -85,15 +87,10 @@ class SampleWork {
   // second pole is looked for within kInwardCos of its neighbours' side
   // first (`inward`: then the skinnyness test, whose LFS bound assumes a
   // smooth surface, does not apply), then anywhere on that side.
-  std::array<std::int32_t, 2> choose_poles(std::size_t r, bool& inward) const {
+  std::array<std::int32_t, 2> choose_poles(std::size_t r, std::int32_t farthest,
+                                           bool& inward) const {
     const Point& s = pos_[r];
-    std::array<std::int32_t, 2> best{kNoPole, kNoPole};
-    double best_d2 = -1.0;
-    for (std::size_t k = rc_.begin(r); k < rc_.end(r); ++k) {
-      const std::int32_t c = rc_.cells[k];
-      const double d2 = (vv_.centers[c] - s).squaredNorm();
-      if (d2 > best_d2) best_d2 = d2, best[0] = c;
-    }
+    std::array<std::int32_t, 2> best{farthest, kNoPole};
     if (best[0] == kNoPole) return best;
     const Point away = vv_.centers[best[0]] - s;
     const Point side = is_constructed(r) ? neighbours_side(r) : Point::Zero();
@@ -139,20 +136,33 @@ class SampleWork {
     return sum;
   }
 
-  // Over the edges of the sample's cells (CGAL's edge iterator would
-  // circulate each edge to find its canonical cell, quadratic in the degree
-  // of edges that hundreds of tetrahedra share, as in a torus's hole).
-  double nearest_sample_distance(std::size_t r) const {
-    double nearest2 = std::numeric_limits<double>::infinity();
+  // The farthest Voronoi vertex of the sample (the first pole; of equally
+  // far ones the first in CGAL's order) and its nearest sample's distance,
+  // in one pass over its cells, each read once. The nearest sample is found
+  // over the edges of those cells (CGAL's edge iterator would circulate
+  // each edge to find its canonical cell, quadratic in the degree of edges
+  // that hundreds of tetrahedra share, as in a torus's hole).
+  struct FirstPass {
+    std::int32_t farthest = kNoPole;
+    double nearest = 0;
+  };
+  FirstPass first_pass(std::size_t r) const {
+    FirstPass out;
     const Point& p = pos_[r];
-    for (std::size_t k = rc_.begin(r); k < rc_.end(r); ++k)
-      for (std::int32_t t : vv_.ranks[rc_.cells[k]]) {
+    double far2 = -1.0, near2 = std::numeric_limits<double>::infinity();
+    for (std::size_t k = rc_.begin(r); k < rc_.end(r); ++k) {
+      const std::int32_t c = rc_.cells[k];
+      const double d2 = (vv_.centers[c] - p).squaredNorm();
+      if (d2 > far2) far2 = d2, out.farthest = c;
+      for (std::int32_t t : vv_.ranks[c]) {
         if (t == kCorner || t == static_cast<std::int32_t>(r)) continue;
         const Point& q = pos_[t];
         const double dx = p.x() - q.x(), dy = p.y() - q.y(), dz = p.z() - q.z();
-        nearest2 = std::min(nearest2, dx * dx + dy * dy + dz * dz);
+        near2 = std::min(near2, dx * dx + dy * dy + dz * dz);
       }
-    return std::sqrt(nearest2);
+    }
+    out.nearest = std::sqrt(near2);
+    return out;
   }
 
   // The direction of the line through the sample's poles: s -> p1, or where
