@@ -24,6 +24,7 @@ namespace {
 
 struct SharpCase {
   const char* name;
+  const char* test_name;  // gtest's: letters and digits only
   SharpShape (*sample)(std::size_t, unsigned);
   bool (*inside)(const Point&);
   unsigned seed;
@@ -76,12 +77,10 @@ TEST_P(EdgePointPoles, AddedEdgePointsHaveAnInnerPoleInside) {
 
 INSTANTIATE_TEST_SUITE_P(
     NoisySharpShapes, EdgePointPoles,
-    testing::Values(SharpCase{"cube", sampled_cube, inside_cube, 73},
-                    SharpCase{"cylinder on a cube", sampled_cylinder_on_cube,
+    testing::Values(SharpCase{"cube", "Cube", sampled_cube, inside_cube, 73},
+                    SharpCase{"cylinder on a cube", "CylinderOnCube", sampled_cylinder_on_cube,
                               inside_cylinder_on_cube, 79}),
-    [](const testing::TestParamInfo<SharpCase>& info) {
-      return info.param.seed == 73 ? std::string("Cube") : std::string("CylinderOnCube");
-    });
+    [](const testing::TestParamInfo<SharpCase>& info) { return std::string(info.param.test_name); });
 
 }  // namespace
 }  // namespace powercrust::test

@@ -76,17 +76,16 @@ class SampleWork {
  private:
   bool is_constructed(std::size_t r) const { return !constructed_.empty() && constructed_[r]; }
 
-  // The farthest Voronoi vertex of the sample (first pole: `farthest`,
-  // from first_pass), then the farthest with a negative dot product against
-  // the first (second pole); of equally far ones, the first in CGAL's
-  // order. An added edge or
-  // corner point's cell is a wide wedge or cone on the side away from its
-  // neighbours, about perpendicular there to the first pole, so under
-  // noise the paper's second pole is as often another vertex of that
-  // wedge, both poles lie outside, and the crust cuts the edge off. Its
-  // second pole is looked for within kInwardCos of its neighbours' side
-  // first (`inward`: then the skinnyness test, whose LFS bound assumes a
-  // smooth surface, does not apply), then anywhere on that side.
+  // The poles: `farthest` (first_pass) first, then the farthest Voronoi
+  // vertex with a negative dot product against it; of equally far ones, the
+  // first in CGAL's order. An added edge or corner point's cell is a wide
+  // wedge or cone on the side away from its neighbours, about perpendicular
+  // there to the first pole, so under noise the paper's second pole is as
+  // often another vertex of that wedge, both poles lie outside, and the
+  // crust cuts the edge off. Its second pole is looked for within
+  // kInwardCos of its neighbours' side first (`inward`: then the skinnyness
+  // test, whose LFS bound assumes a smooth surface, does not apply), then
+  // anywhere on that side.
   std::array<std::int32_t, 2> choose_poles(std::size_t r, std::int32_t farthest,
                                            bool& inward) const {
     const Point& s = pos_[r];
