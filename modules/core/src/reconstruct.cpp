@@ -163,6 +163,32 @@ void clean_crust(double tolerance, bool repair, Result& r, const ProgressCallbac
   r.stats.non_manifold_vertices_split = counts.vertices_duplicated;
 }
 
+// The power shape is taken from the diagram before the crust cleanup, so
+// that the diagram and the poles are gone by the cleanup's check, the peak of
+// memory on small inputs (20k ellipsoid: 25.5 MB of the library's heap before).
+// Quietly: its phase is still reported after the crust's (phases start and end
+// in order), with its own time. Returns that time.
+double extract_power_shape_early(internal::PowerDiagram& diagram, internal::PoleSet& poles,
+                                 FinalBalls& balls, Result& r) {
+  const auto start = std::chrono::steady_clock::now();
+  r.power_shape = internal::extract_power_shape(diagram, balls.labels, ProgressCallback{});
+  diagram = internal::PowerDiagram{};
+  poles = internal::PoleSet{};
+  balls.centers = {}, balls.radii = {};
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The power shape's phase, reported once the crust's has ended; the crust's
+// clock ran over the power shape's extraction, which is its own time.
+void report_power_shape(double seconds, Result& r, const ProgressCallback& report) {
+  report(Phase::PowerShape, 0.0);
+  report(Phase::PowerShape, 1.0);
+  auto& phase_seconds = r.stats.phase_seconds;
+  phase_seconds[static_cast<int>(Phase::PowerShape)] = seconds;
+  double& crust = phase_seconds[static_cast<int>(Phase::Crust)];
+  crust = std::max(0.0, crust - seconds);
+}
+
 // Crust and power shape refer to balls; the result refers to poles.
 void map_balls_to_poles(const FinalBalls& fb, Result& r) {
   for (Index& p : r.crust.inner_pole) p = fb.ball_pole[p];
@@ -329,7 +355,7 @@ Result reconstruct_with_normals(const std::vector<Point>& points,
   r.stats.samples = prepared.samples.size();
   r.stats.duplicates_merged = prepared.duplicates;
 
-  const internal::PoleSet poles =
+  internal::PoleSet poles =
       internal::compute_poles(prepared.samples, prepared.bounds, used, report, early.get(),
                               internal::constructed_samples(prepared));
   early.reset();
@@ -372,9 +398,10 @@ Result reconstruct_with_normals(const std::vector<Point>& points,
   r.crust = internal::extract_crust(diagram, balls.labels, hole_filter(poles, balls, used),
                                     r.stats.degenerate_faces_dropped, r.stats.faces_omitted_holes,
                                     report);
+  const double shape_seconds = extract_power_shape_early(diagram, poles, balls, r);
   clean_crust(used.weld_tolerance * prepared.bounds.diagonal().norm(),
               used.repair_self_intersections, r, report);
-  r.power_shape = internal::extract_power_shape(diagram, balls.labels, report);
+  report_power_shape(shape_seconds, r, report);
   map_balls_to_poles(balls, r);
   r.samples = std::move(prepared.samples);
   r.input_to_sample = std::move(prepared.input_to_sample);

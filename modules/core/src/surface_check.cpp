@@ -14,13 +14,20 @@ namespace {
 
 using internal::UnionFind;
 
-// A directed side of a face: from vertex u at corner cu to v at corner cv.
+// A directed side of a face: from the vertex at corner `from` to the one at
+// the next corner of its face. 16 bytes: the check runs beside the mesh
+// building, whose peak memory it adds to.
 struct HalfEdge {
   std::uint32_t lo, hi;  // the undirected edge
-  std::uint32_t corner_from, corner_to;
-  std::uint32_t face;
-  bool forward;  // traversed lo -> hi
+  std::uint32_t from;
+  std::uint32_t face : 31;
+  std::uint32_t forward : 1;  // traversed lo -> hi
 };
+
+std::uint32_t next_corner(const Polygons& faces, std::uint32_t face, std::uint32_t corner) {
+  const std::uint32_t o = faces.offsets[face];
+  return o + (corner - o + 1) % faces.degree(face);
+}
 
 std::vector<HalfEdge> half_edges(const Polygons& faces, SurfaceTopology& t) {
   std::vector<HalfEdge> h;
@@ -33,7 +40,7 @@ std::vector<HalfEdge> half_edges(const Polygons& faces, SurfaceTopology& t) {
     for (std::uint32_t k = 0; k < n; ++k) {
       const std::uint32_t cu = o + k, cv = o + (k + 1) % n;
       const std::uint32_t u = faces.indices[cu], v = faces.indices[cv];
-      h.push_back({std::min(u, v), std::max(u, v), cu, cv, f, u < v});
+      h.push_back({std::min(u, v), std::max(u, v), cu, f, u < v});
     }
   }
   std::sort(h.begin(), h.end(), [](const HalfEdge& a, const HalfEdge& b) {
@@ -44,8 +51,8 @@ std::vector<HalfEdge> half_edges(const Polygons& faces, SurfaceTopology& t) {
 
 // Joins the corners at each end of a two-face edge, so that afterwards the
 // corners of one vertex fall into one class per fan.
-void classify_edges(const std::vector<HalfEdge>& h, SurfaceTopology& t, UnionFind& corners,
-                    UnionFind& faces) {
+void classify_edges(const Polygons& polys, const std::vector<HalfEdge>& h, SurfaceTopology& t,
+                    UnionFind& corners, UnionFind& faces) {
   for (std::size_t i = 0; i < h.size();) {
     std::size_t j = i;
     while (j < h.size() && h[j].lo == h[i].lo && h[j].hi == h[i].hi) {
@@ -60,8 +67,9 @@ void classify_edges(const std::vector<HalfEdge>& h, SurfaceTopology& t, UnionFin
       const HalfEdge &a = h[i], &b = h[i + 1];
       if (a.forward == b.forward) ++t.misoriented_edges;
       const bool same = a.forward == b.forward;
-      corners.unite(a.corner_from, same ? b.corner_from : b.corner_to);
-      corners.unite(a.corner_to, same ? b.corner_to : b.corner_from);
+      const std::uint32_t a_to = next_corner(polys, a.face, a.from), b_to = next_corner(polys, b.face, b.from);
+      corners.unite(a.from, same ? b.from : b_to);
+      corners.unite(a_to, same ? b_to : b.from);
     }
     i = j;
   }
@@ -72,9 +80,8 @@ void classify_edges(const std::vector<HalfEdge>& h, SurfaceTopology& t, UnionFin
 SurfaceTopology check_surface(const Polygons& polys, std::size_t vertex_count) {
   SurfaceTopology t;
   t.faces = polys.size();
-  const auto h = half_edges(polys, t);
   UnionFind corners(polys.indices.size()), faces(polys.size());
-  classify_edges(h, t, corners, faces);
+  classify_edges(polys, half_edges(polys, t), t, corners, faces);  // the half-edges go before the fans
 
   // Fans per vertex: count distinct corner classes among a vertex's corners.
   std::vector<std::array<std::uint32_t, 2>> vertex_class;

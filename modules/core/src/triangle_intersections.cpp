@@ -26,18 +26,23 @@ struct Box {
   double extent() const { return std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}); }
 };
 
-// A box rounded outwards to float, for the broad phase's many overlap
-// tests: half the memory, in the order of the cells.
+// A triangle's box rounded outwards to float: the broad phase's many
+// overlap tests read half the memory, and the check holds no double box per
+// triangle (48 bytes; 20k ellipsoid: 3.5 MB of its peak). Every decision of
+// the broad phase, a triangle's level and cell as well as the overlap
+// tests, is taken on these boxes, so it stays conservative.
 struct FloatBox {
   std::array<float, 3> lo, hi;
-  bool focus;  // pairs without a focus triangle are skipped
-  FloatBox(const Box& b, bool in_focus) : focus(in_focus) {
+  bool focus = false;  // pairs without a focus triangle are skipped
+  FloatBox() = default;
+  explicit FloatBox(const Box& b) {
     for (int k = 0; k < 3; ++k) {
       lo[k] = static_cast<float>(b.lo[k]), hi[k] = static_cast<float>(b.hi[k]);
       if (lo[k] > b.lo[k]) lo[k] = std::nextafter(lo[k], -INFINITY);
       if (hi[k] < b.hi[k]) hi[k] = std::nextafter(hi[k], INFINITY);
     }
   }
+  Box wide() const { return {{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}}; }
 };
 
 bool overlap(const FloatBox& a, const FloatBox& b) {
@@ -88,12 +93,12 @@ class Grid {
 // The 97th percentile of the box extents: nearly all triangles share the
 // finest level, and a cell holds a few of them (measured best of 30-99%
 // on Berger scans).
-Grid make_grid(const std::vector<Box>& boxes, const std::vector<std::uint32_t>& live) {
-  Box scene = boxes[live.front()];
+Grid make_grid(const std::vector<FloatBox>& boxes, const std::vector<std::uint32_t>& live) {
+  Box scene = boxes[live.front()].wide();
   std::vector<double> extents;
   extents.reserve(live.size());
   for (std::uint32_t t : live) {
-    const Box& b = boxes[t];
+    const Box b = boxes[t].wide();
     for (int k = 0; k < 3; ++k)
       scene.lo[k] = std::min(scene.lo[k], b.lo[k]), scene.hi[k] = std::max(scene.hi[k], b.hi[k]);
     extents.push_back(b.extent());
@@ -183,29 +188,31 @@ class CellTable {
 };
 
 std::vector<Entry> grid_entries(const Grid& grid, const std::vector<FloatBox>& boxes,
-                                const std::vector<Box>& exact_boxes, const std::vector<std::uint32_t>& live,
-                                const std::vector<int>& level, const LevelPlan& plan) {
+                                const std::vector<std::uint32_t>& live, const std::vector<int>& level,
+                                const LevelPlan& plan) {
   std::vector<Entry> entries;
   entries.reserve(live.size() * 5 / 4);
   for (std::uint32_t t : live) {
     const float low_x = boxes[t].lo[0];
-    entries.push_back({Grid::key(level[t], grid.cell(exact_boxes[t].lo, level[t])), 0, t, low_x});
+    const std::array<double, 3> low = boxes[t].wide().lo;
+    entries.push_back({Grid::key(level[t], grid.cell(low, level[t])), 0, t, low_x});
     for (int coarser = level[t] + 1; coarser < kLevels; ++coarser)
       if (plan.visit[level[t]][coarser])
-        entries.push_back({Grid::key(coarser, grid.cell(exact_boxes[t].lo, coarser)), 1, t, low_x});
+        entries.push_back({Grid::key(coarser, grid.cell(low, coarser)), 1, t, low_x});
   }
   parallel_sort(entries.begin(), entries.end(), std::less<Entry>());
   return entries;
 }
 
 std::vector<Cell> grid_cells(const Grid& grid, const std::vector<Entry>& entries,
-                             const std::vector<Box>& boxes, const std::vector<FloatBox>& float_boxes) {
+                             const std::vector<FloatBox>& float_boxes) {
   std::vector<Cell> cells;
   for (std::uint32_t i = 0; i < entries.size(); ++i) {
     if (i == 0 || entries[i].key != entries[i - 1].key) {
       if (!cells.empty()) cells.back().end = i;
       const int level = Grid::level_of_key(entries[i].key);
-      cells.push_back({entries[i].key, level, grid.cell(boxes[entries[i].triangle].lo, level), i, i, i, 0.0f});
+      cells.push_back({entries[i].key, level, grid.cell(float_boxes[entries[i].triangle].wide().lo, level), i, i,
+                       i, 0.0f});
     }
     if (!entries[i].visitor) {
       const FloatBox& b = float_boxes[entries[i].triangle];
@@ -370,9 +377,9 @@ void test_cell(const Cell& cell, const CellTable& table, const std::vector<Entry
 // A coarse triangle against the residents of the finer levels it looks
 // down on: the cells from one below its box's low corner to its high one.
 template <class Test>
-void test_from_above(const FloatBox& box, std::uint32_t u, const Box& box_of_u, int m, const Grid& grid,
-                     const LevelPlan& plan, const CellTable& table, const std::vector<Entry>& entries,
-                     Test&& test) {
+void test_from_above(const FloatBox& box, std::uint32_t u, int m, const Grid& grid, const LevelPlan& plan,
+                     const CellTable& table, const std::vector<Entry>& entries, Test&& test) {
+  const Box box_of_u = box.wide();
   for (int k = 0; k < m; ++k) {
     if (!plan.looks_down(m, k)) continue;
     const CellCoordinates lo = grid.cell(box_of_u.lo, k), hi = grid.cell(box_of_u.hi, k);
@@ -385,16 +392,20 @@ void test_from_above(const FloatBox& box, std::uint32_t u, const Box& box_of_u, 
 }
 
 // The triangles' boxes, grown by half the clearance each (the boxes of
-// near triangles overlap).
-std::vector<Box> triangle_boxes(const std::vector<Point>& vertices, const std::vector<std::array<Index, 3>>& triangles,
-                                double clearance) {
-  std::vector<Box> boxes(triangles.size());
+// near triangles overlap), and flagged where the triangle is in focus.
+std::vector<FloatBox> triangle_boxes(const std::vector<Point>& vertices,
+                                     const std::vector<std::array<Index, 3>>& triangles, double clearance,
+                                     const std::vector<std::uint8_t>* focus) {
+  std::vector<FloatBox> boxes(triangles.size());
   parallel_range(0, triangles.size(), [&](std::size_t t) {
+    Box box;
     for (int k = 0; k < 3; ++k) {
       const auto [lo, hi] = std::minmax({vertices[triangles[t][0]][k], vertices[triangles[t][1]][k],
                                          vertices[triangles[t][2]][k]});
-      boxes[t].lo[k] = lo - clearance / 2, boxes[t].hi[k] = hi + clearance / 2;
+      box.lo[k] = lo - clearance / 2, box.hi[k] = hi + clearance / 2;
     }
+    boxes[t] = FloatBox(box);
+    boxes[t].focus = !focus || (*focus)[t];
   });
   return boxes;
 }
@@ -424,18 +435,19 @@ std::vector<std::uint32_t> live_triangles(std::size_t count, const ExactTest& ex
 // is kept if it meets such a cube, or covers too many to look at.
 class FocusCubes {
  public:
-  FocusCubes(const std::vector<Box>& boxes, const std::vector<std::uint32_t>& focused)
-      : all_(boxes[focused.front()]), grid_(all_.lo, 1) {
+  FocusCubes(const std::vector<FloatBox>& boxes, const std::vector<std::uint32_t>& focused)
+      : all_(boxes[focused.front()].wide()), grid_(all_.lo, 1) {
     double side = 0;
     for (std::uint32_t t : focused) {
+      const Box b = boxes[t].wide();
       for (int k = 0; k < 3; ++k)
-        all_.lo[k] = std::min(all_.lo[k], boxes[t].lo[k]), all_.hi[k] = std::max(all_.hi[k], boxes[t].hi[k]);
-      side = std::max(side, boxes[t].extent());
+        all_.lo[k] = std::min(all_.lo[k], b.lo[k]), all_.hi[k] = std::max(all_.hi[k], b.hi[k]);
+      side = std::max(side, b.extent());
     }
     side = std::max(side, all_.extent() * 1e-3);
     grid_ = Grid(all_.lo, side > 0 ? side : 1);
     for (std::uint32_t t : focused) {
-      const auto [lo, hi] = range(boxes[t]);
+      const auto [lo, hi] = range(boxes[t].wide());
       for_each_cube(lo, hi, [&](std::uint64_t key) { cubes_.push_back(key); });
     }
     std::sort(cubes_.begin(), cubes_.end());
@@ -473,14 +485,14 @@ class FocusCubes {
 
 // The focus triangles with an area, and those of the others whose boxes
 // are near theirs (the exact test for an area only on those).
-std::vector<std::uint32_t> near_focus(const std::vector<Box>& boxes, const ExactTest& exact,
+std::vector<std::uint32_t> near_focus(const std::vector<FloatBox>& boxes, const ExactTest& exact,
                                       const std::vector<std::uint8_t>& focus,
                                       std::vector<TriangleIndexPair>& degenerate) {
   const std::vector<std::uint32_t> focused = live_triangles(boxes.size(), exact, &focus, degenerate);
   if (focused.empty()) return focused;
   const FocusCubes cubes(boxes, focused);
   std::vector<std::uint8_t> candidate(boxes.size());
-  parallel_range(0, boxes.size(), [&](std::size_t t) { candidate[t] = !focus[t] && cubes.near(boxes[t]); });
+  parallel_range(0, boxes.size(), [&](std::size_t t) { candidate[t] = !focus[t] && cubes.near(boxes[t].wide()); });
   std::vector<TriangleIndexPair> others_flat;  // not in focus: not reported
   std::vector<std::uint32_t> near = live_triangles(boxes.size(), exact, &candidate, others_flat);
   near.insert(near.end(), focused.begin(), focused.end());
@@ -530,9 +542,8 @@ std::vector<TriangleIndexPair> find_triangle_intersections(
     const std::vector<Point>& vertices, const std::vector<std::array<Index, 3>>& triangles,
     const std::vector<std::uint8_t>* focus, double clearance, std::vector<TriangleIndexPair>* near) {
   if (!near) clearance = 0;
-  const auto in_focus = [&](std::uint32_t t) { return !focus || (*focus)[t]; };
   const ExactTest exact(vertices, triangles);
-  const std::vector<Box> boxes = triangle_boxes(vertices, triangles, std::max(clearance, 0.0));
+  std::vector<FloatBox> boxes = triangle_boxes(vertices, triangles, std::max(clearance, 0.0), focus);
   std::vector<TriangleIndexPair> pairs;
   const std::vector<std::uint32_t> live =
       focus ? near_focus(boxes, exact, *focus, pairs) : live_triangles(triangles.size(), exact, nullptr, pairs);
@@ -540,17 +551,19 @@ std::vector<TriangleIndexPair> find_triangle_intersections(
   if (live.empty()) return pairs;
   const Grid grid = make_grid(boxes, live);
   std::vector<int> level(triangles.size(), 0), live_levels;
-  for (std::uint32_t t : live) live_levels.push_back(level[t] = grid.level_of(boxes[t]));
+  for (std::uint32_t t : live) live_levels.push_back(level[t] = grid.level_of(boxes[t].wide()));
   const LevelPlan plan(live_levels);
-  std::vector<FloatBox> float_boxes;
-  float_boxes.reserve(boxes.size());
-  for (std::uint32_t t = 0; t < boxes.size(); ++t) float_boxes.emplace_back(boxes[t], in_focus(t));
-  const std::vector<Entry> entries = grid_entries(grid, float_boxes, boxes, live, level, plan);
-  const std::vector<Cell> cells = grid_cells(grid, entries, boxes, float_boxes);
+  const std::vector<Entry> entries = grid_entries(grid, boxes, live, level, plan);
+  const std::vector<Cell> cells = grid_cells(grid, entries, boxes);
   const CellTable table(cells);
   std::vector<FloatBox> entry_boxes;
   entry_boxes.reserve(entries.size());
-  for (const Entry& e : entries) entry_boxes.push_back(float_boxes[e.triangle]);
+  for (const Entry& e : entries) entry_boxes.push_back(boxes[e.triangle]);
+  // The coarse triangles keep their boxes; the others' are in entry_boxes.
+  const std::vector<std::uint32_t> coarse = coarse_triangles(live, level, plan);
+  std::vector<FloatBox> coarse_boxes(coarse.size());
+  for (std::size_t i = 0; i < coarse.size(); ++i) coarse_boxes[i] = boxes[coarse[i]];
+  boxes = {};
   std::mutex found;
   // Triangle s (with its box) against the triangle of entry j.
   const auto test = [&](const FloatBox& box, std::uint32_t s, std::uint32_t j) {
@@ -563,10 +576,9 @@ std::vector<TriangleIndexPair> find_triangle_intersections(
     (contact == ExactTest::Contact::kMeet ? pairs : *near).emplace_back(std::min(s, t), std::max(s, t));
   };
   parallel_range(0, cells.size(), [&](std::size_t c) { test_cell(cells[c], table, entries, entry_boxes, test); });
-  const std::vector<std::uint32_t> coarse = coarse_triangles(live, level, plan);
   parallel_range(0, coarse.size(), [&](std::size_t i) {
     const std::uint32_t u = coarse[i];
-    test_from_above(float_boxes[u], u, boxes[u], level[u], grid, plan, table, entries, test);
+    test_from_above(coarse_boxes[i], u, level[u], grid, plan, table, entries, test);
   });
   std::sort(pairs.begin(), pairs.end());
   if (near) std::sort(near->begin(), near->end());

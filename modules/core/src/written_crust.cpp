@@ -21,6 +21,10 @@ WrittenTriangles written_triangles(const Crust& crust, const Written& as_written
   WrittenTriangles w;
   w.points.resize(crust.vertices.size());
   parallel_range(0, w.points.size(), [&](std::size_t v) { w.points[v] = as_written(crust.vertices[v]); });
+  std::size_t count = 0;  // reserved: the check's peak holds these arrays
+  for (std::size_t f = 0; f < crust.faces.size(); ++f) count += std::max<std::size_t>(crust.faces.degree(f), 2) - 2;
+  w.triangles.reserve(count);
+  w.polygon_of.reserve(count);
   for (std::size_t f = 0; f < crust.faces.size(); ++f) {
     const Index* c = crust.faces.begin(f);
     for (std::uint32_t k = 1; k + 1 < crust.faces.degree(f); ++k) {
