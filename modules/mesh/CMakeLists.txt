@@ -20,6 +20,8 @@ powercrust_module_library(mesh
   src/medial_axis_mesh.cpp
   src/mesh_formats.cpp
   src/float_precision.cpp
+  src/double_mesh_writer.cpp
+  src/double_coordinates_reader.cpp
   src/mesh_writer.cpp
   src/mesh_reader.cpp
   src/surface_report.cpp

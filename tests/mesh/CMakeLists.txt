@@ -10,5 +10,6 @@ powercrust_add_test(powercrust_mesh_tests
   medial_axis_test.cpp
   mesh_io_test.cpp
   atomic_file_test.cpp
+  far_coordinates_test.cpp
 )
-target_link_libraries(powercrust_mesh_tests PRIVATE PowerCrust::mesh)
+target_link_libraries(powercrust_mesh_tests PRIVATE PowerCrust::mesh powercrust_test_support)

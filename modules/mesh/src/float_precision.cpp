@@ -2,6 +2,7 @@
 #include "float_precision.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace powercrust::mesh::internal {
@@ -34,6 +35,23 @@ std::string float_rounding_warning(const PolyMesh& mesh, const std::string& path
   out << path << ": this format stores float coordinates; rounding moves vertices by up to "
       << worst << " (" << worst / diagonal << " of the bounding-box diagonal); .om keeps doubles";
   return out.str();
+}
+
+bool needs_double_coordinates(const PolyMesh& mesh) {
+  if (mesh.n_vertices() == 0) return false;
+  OpenMesh::Vec3d lo = mesh.point(*mesh.vertices().begin()), hi = lo;
+  double far = 0;
+  bool all_floats = true;
+  for (const OpenMesh::VertexHandle v : mesh.vertices()) {
+    const OpenMesh::Vec3d& p = mesh.point(v);
+    lo.minimize(p);
+    hi.maximize(p);
+    for (int k = 0; k < 3; ++k) {
+      far = std::max(far, std::abs(p[k]));
+      all_floats = all_floats && static_cast<double>(static_cast<float>(p[k])) == p[k];
+    }
+  }
+  return !all_floats && std::ldexp(far, -23) > 0.5 * kTolerance * (hi - lo).norm();
 }
 
 }  // namespace powercrust::mesh::internal

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// read_mesh: OpenMesh's readers, properties made persistent again.
+// read_mesh: OpenMesh's readers, properties made persistent again, and
+// coordinates far from the origin read again in double.
 #include <filesystem>
 #include <system_error>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
+#include "double_coordinates_reader.h"
 #include "mesh_formats.h"
 #include "path_util.h"
 #include "openmesh_instances.h"
@@ -59,6 +61,7 @@ PolyMesh read_mesh(const std::string& path) {
                                         internal::lower_extension(path) + " file?)"));
     }
   }
+  internal::reread_double_coordinates(mesh, format, path);
   persist_known_properties(mesh);
   mesh.update_normals();
   return mesh;

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// write_mesh: OpenMesh's writers behind an atomic temporary file.
+// write_mesh: OpenMesh's writers behind an atomic temporary file; our own
+// where coordinates need doubles (double_mesh_writer.h).
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
 #include <sys/stat.h>
 
+#include "double_mesh_writer.h"
 #include "float_precision.h"
 #include "mesh_formats.h"
 #include "openmesh_instances.h"
@@ -89,8 +91,14 @@ void write_mesh(const PolyMesh& mesh, const std::string& path, const WriteOption
   }
   PolyMesh copy;
   const PolyMesh& out = prepared(mesh, format, options, copy);
+  const bool doubles = internal::needs_double_coordinates(out);
+  if (doubles && format == MeshFormat::Stl)
+    throw Error("cannot write " + path + ": STL holds float coordinates, which would move this mesh's "
+                "vertices (far from the origin for its size) off its shape; write .ply, .obj, .off or .om");
   AtomicFile file(path);
-  {
+  if (doubles && format != MeshFormat::Om) {
+    internal::write_double_mesh(out, format, file.temp_path(), options.binary, options.properties);
+  } else {
     internal::OpenMeshMessages messages;
     if (!OpenMesh::IO::write_mesh(out, file.temp_path(), writer_options(format, options),
                                   kTextPrecision)) {

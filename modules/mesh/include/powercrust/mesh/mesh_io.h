@@ -11,6 +11,11 @@
 //         mesh-level properties (lone_edges) are not written.
 //   .off  .obj  polygons kept, float coordinates, no properties; text.
 //   .stl  a triangulated copy (STL holds triangles only), float.
+// Far from the origin for its size (the float step at its farthest
+// coordinate above 5e-7 of its bounding-box diagonal, as in a georeferenced
+// frame), a mesh whose coordinates are not all floats is written to .ply,
+// .off and .obj with double coordinates instead ("property double x"; 17
+// digits), and read back in double; .stl then refuses it.
 #include <string>
 
 #include "powercrust/mesh/poly_mesh.h"
