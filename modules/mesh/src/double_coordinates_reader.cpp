@@ -7,23 +7,12 @@
 #include <sstream>
 #include <vector>
 
+#include "float_precision.h"
 #include "ply_header.h"
 #include "ply_values.h"
 
 namespace powercrust::mesh::internal {
 namespace {
-
-bool float_would_crush(const PolyMesh& mesh) {
-  if (mesh.n_vertices() == 0) return false;
-  OpenMesh::Vec3d lo = mesh.point(*mesh.vertices().begin()), hi = lo;
-  double far = 0;
-  for (const OpenMesh::VertexHandle v : mesh.vertices()) {
-    const OpenMesh::Vec3d& p = mesh.point(v);
-    lo.minimize(p), hi.maximize(p);
-    for (int k = 0; k < 3; ++k) far = std::max(far, std::abs(p[k]));
-  }
-  return std::ldexp(far, -23) > 5e-7 * (hi - lo).norm();
-}
 
 // The first three numbers of a line, or false.
 bool three_numbers(const char* s, OpenMesh::Vec3d& x) {
@@ -99,7 +88,7 @@ std::vector<OpenMesh::Vec3d> ply_vertices(std::istream& in, const std::string& p
 }  // namespace
 
 void reread_double_coordinates(PolyMesh& mesh, MeshFormat format, const std::string& path) {
-  if (!float_would_crush(mesh)) return;
+  if (!float_step_too_coarse(mesh)) return;
   std::ifstream in(path, std::ios::binary);
   std::vector<OpenMesh::Vec3d> points;
   if (format == MeshFormat::Ply) points = ply_vertices(in, path);

@@ -37,21 +37,26 @@ std::string float_rounding_warning(const PolyMesh& mesh, const std::string& path
   return out.str();
 }
 
-bool needs_double_coordinates(const PolyMesh& mesh) {
+bool float_step_too_coarse(const PolyMesh& mesh) {
   if (mesh.n_vertices() == 0) return false;
   OpenMesh::Vec3d lo = mesh.point(*mesh.vertices().begin()), hi = lo;
   double far = 0;
-  bool all_floats = true;
   for (const OpenMesh::VertexHandle v : mesh.vertices()) {
     const OpenMesh::Vec3d& p = mesh.point(v);
     lo.minimize(p);
     hi.maximize(p);
-    for (int k = 0; k < 3; ++k) {
-      far = std::max(far, std::abs(p[k]));
-      all_floats = all_floats && static_cast<double>(static_cast<float>(p[k])) == p[k];
-    }
+    for (int k = 0; k < 3; ++k) far = std::max(far, std::abs(p[k]));
   }
-  return !all_floats && std::ldexp(far, -23) > 0.5 * kTolerance * (hi - lo).norm();
+  return std::ldexp(far, -23) > 0.5 * kTolerance * (hi - lo).norm();
+}
+
+bool needs_double_coordinates(const PolyMesh& mesh) {
+  for (const OpenMesh::VertexHandle v : mesh.vertices()) {
+    const OpenMesh::Vec3d& p = mesh.point(v);
+    for (int k = 0; k < 3; ++k)
+      if (static_cast<double>(static_cast<float>(p[k])) != p[k]) return float_step_too_coarse(mesh);
+  }
+  return false;  // all floats: float coordinates lose nothing
 }
 
 }  // namespace powercrust::mesh::internal

@@ -11,9 +11,12 @@ namespace powercrust::mesh::internal {
 // from the origin relative to the model's size), else "".
 std::string float_rounding_warning(const PolyMesh& mesh, const std::string& path);
 
+// Whether the float step at the mesh's farthest coordinate exceeds 5e-7 of
+// its bounding-box diagonal.
+bool float_step_too_coarse(const PolyMesh& mesh);
+
 // Whether float coordinates would lose the mesh's shape: some coordinate is
-// not a float, and the float step at the farthest one exceeds 5e-7 of the
-// bounding-box diagonal. The core rounds a crust to float only where that
+// not a float, and the float step is too coarse (above). The core rounds a crust to float only where that
 // step is at most 1e-6 of its diagonal (written_crust.h) and checks it as
 // rounded; any crust it kept in double is caught here, with a margin for
 // the two computations' rounding.
