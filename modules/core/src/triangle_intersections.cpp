@@ -226,6 +226,42 @@ std::vector<Cell> grid_cells(const Grid& grid, const std::vector<Entry>& entries
   return cells;
 }
 
+// The sides of a triangle's plane, for several points: CGAL's orientation
+// determinant in double (the same expansion, differences from the first
+// corner) with the forward error bound of Shewchuk's orient3d (bound A,
+// (7 + 56 eps) eps times the permanent, the differences' rounding
+// included), and CGAL's exact predicate where that bound leaves the sign
+// open. A triangle's pair tests read its plane once instead of building
+// the determinant again for every point.
+class PlaneSides {
+ public:
+  PlaneSides(const Point& p, const Point& q, const Point& r) : p_(p), q_(q), r_(r) {
+    const Point a = q - p, b = r - p;
+    normal_ = a.cross(b);
+    permanent_ = Point(std::abs(a.y() * b.z()) + std::abs(a.z() * b.y()),
+                       std::abs(a.z() * b.x()) + std::abs(a.x() * b.z()),
+                       std::abs(a.x() * b.y()) + std::abs(a.y() * b.x()));
+  }
+  // What CGAL::orientation(p, q, r, s) returns.
+  CGAL::Orientation of(const Point& s) const {
+    const Point e = s - p_;
+    const double det = normal_.dot(e);
+    const double bound = kBound * permanent_.dot(e.cwiseAbs());
+    if (bound > kSmallest) {  // far from underflow, where the bound holds
+      if (det > bound) return CGAL::POSITIVE;
+      if (det < -bound) return CGAL::NEGATIVE;
+    }
+    return CGAL::orientation(P3(p_.x(), p_.y(), p_.z()), P3(q_.x(), q_.y(), q_.z()),
+                             P3(r_.x(), r_.y(), r_.z()), P3(s.x(), s.y(), s.z()));
+  }
+
+ private:
+  static constexpr double kBound = 1e-15;  // above (7 + 56 * 2^-53) * 2^-53 = 7.8e-16
+  static constexpr double kSmallest = 1e-250;
+  const Point &p_, &q_, &r_;
+  Point normal_, permanent_;
+};
+
 class ExactTest {
  public:
   ExactTest(const std::vector<Point>& v, const std::vector<std::array<Index, 3>>& t)
@@ -295,15 +331,17 @@ class ExactTest {
   // triangles meet in their shared corner only (the common case, and two
   // orientation tests instead of two segment-triangle tests).
   bool off_plane(const std::array<Index, 3>& t, const std::array<Index, 3>& u, int shared_in_u) const {
-    const P3 p = point(t[0]), q = point(t[1]), r = point(t[2]);
-    const CGAL::Orientation a = CGAL::orientation(p, q, r, point(u[(shared_in_u + 1) % 3]));
-    return a != CGAL::COPLANAR && a == CGAL::orientation(p, q, r, point(u[(shared_in_u + 2) % 3]));
+    const PlaneSides plane = plane_of(t);
+    const CGAL::Orientation a = plane.of(vertices_[u[(shared_in_u + 1) % 3]]);
+    return a != CGAL::COPLANAR && a == plane.of(vertices_[u[(shared_in_u + 2) % 3]]);
   }
   bool off_plane(const std::array<Index, 3>& t, const std::array<Index, 3>& u) const {
-    const P3 p = point(t[0]), q = point(t[1]), r = point(t[2]);
-    const CGAL::Orientation a = CGAL::orientation(p, q, r, point(u[0]));
-    return a != CGAL::COPLANAR && a == CGAL::orientation(p, q, r, point(u[1])) &&
-           a == CGAL::orientation(p, q, r, point(u[2]));
+    const PlaneSides plane = plane_of(t);
+    const CGAL::Orientation a = plane.of(vertices_[u[0]]);
+    return a != CGAL::COPLANAR && a == plane.of(vertices_[u[1]]) && a == plane.of(vertices_[u[2]]);
+  }
+  PlaneSides plane_of(const std::array<Index, 3>& t) const {
+    return PlaneSides(vertices_[t[0]], vertices_[t[1]], vertices_[t[2]]);
   }
   // All of u farther than the clearance from t's plane, on one side (the
   // rounding of the double test is far below any clearance used).
@@ -328,7 +366,7 @@ class ExactTest {
     Index p = 0, q = 0;
     for (int i = 0; i < 3; ++i)
       if (ta[i] == r) p = ta[(i + 1) % 3], q = ta[(i + 2) % 3];
-    return CGAL::coplanar(point(p), point(q), point(r), point(s)) &&
+    return PlaneSides(vertices_[p], vertices_[q], vertices_[r]).of(vertices_[s]) == CGAL::COPLANAR &&
            CGAL::coplanar_orientation(point(p), point(q), point(r), point(s)) == CGAL::POSITIVE;
   }
 
