@@ -88,7 +88,9 @@ void triangulate(const std::vector<Point>& samples, const Eigen::AlignedBox3d& b
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   using SortTraits =
       CGAL::Spatial_sort_traits_adapter_3<K, CGAL::Pointer_property_map<K::Point_3>::const_type>;
-  CGAL::spatial_sort<CGAL::Sequential_tag>(
+  // CGAL's parallel Hilbert sort makes the same median splits as its
+  // sequential one, so the order is the same on any number of threads.
+  CGAL::spatial_sort<CGAL::Parallel_if_available_tag>(
       order.begin(), order.end(), SortTraits(CGAL::make_property_map(sites.points), K()));
   report(progress, Phase::Delaunay, 0.05);
   spatial.sample_of_rank.clear();
