@@ -7,6 +7,7 @@
 #include <array>
 
 #include "internal/union_find.h"
+#include "powercrust/error.h"
 #include "powercrust/surface_check.h"
 
 namespace powercrust {
@@ -78,6 +79,7 @@ void classify_edges(const Polygons& polys, const std::vector<HalfEdge>& h, Surfa
 }  // namespace
 
 SurfaceTopology check_surface(const Polygons& polys, std::size_t vertex_count) {
+  if (polys.size() >> 31) throw Error("check_surface: more than 2^31 faces");  // HalfEdge::face
   SurfaceTopology t;
   t.faces = polys.size();
   UnionFind corners(polys.indices.size()), faces(polys.size());
