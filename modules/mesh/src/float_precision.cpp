@@ -16,19 +16,24 @@ double rounding_error(const OpenMesh::Vec3d& p) {
   return (p - rounded).norm();
 }
 
+// The bounding-box diagonal and the largest coordinate magnitude of a mesh
+// with vertices.
+struct Extent {
+  double diagonal = 0, farthest = 0;
+};
+Extent extent_of(const PolyMesh& mesh) {
+  OpenMesh::Vec3d lo = mesh.point(*mesh.vertices().begin()), hi = lo;
+  for (const OpenMesh::VertexHandle v : mesh.vertices()) lo.minimize(mesh.point(v)), hi.maximize(mesh.point(v));
+  return {(hi - lo).norm(), std::max(lo.max_abs(), hi.max_abs())};
+}
+
 }  // namespace
 
 std::string float_rounding_warning(const PolyMesh& mesh, const std::string& path) {
   if (mesh.n_vertices() == 0) return {};
-  OpenMesh::Vec3d lo = mesh.point(*mesh.vertices().begin()), hi = lo;
   double worst = 0;
-  for (const OpenMesh::VertexHandle v : mesh.vertices()) {
-    const OpenMesh::Vec3d& p = mesh.point(v);
-    lo.minimize(p);
-    hi.maximize(p);
-    worst = std::max(worst, rounding_error(p));
-  }
-  const double diagonal = (hi - lo).norm();
+  for (const OpenMesh::VertexHandle v : mesh.vertices()) worst = std::max(worst, rounding_error(mesh.point(v)));
+  const double diagonal = extent_of(mesh).diagonal;
   if (diagonal == 0 || worst <= kTolerance * diagonal) return {};
   std::ostringstream out;
   out.precision(3);
@@ -39,15 +44,8 @@ std::string float_rounding_warning(const PolyMesh& mesh, const std::string& path
 
 bool float_step_too_coarse(const PolyMesh& mesh) {
   if (mesh.n_vertices() == 0) return false;
-  OpenMesh::Vec3d lo = mesh.point(*mesh.vertices().begin()), hi = lo;
-  double far = 0;
-  for (const OpenMesh::VertexHandle v : mesh.vertices()) {
-    const OpenMesh::Vec3d& p = mesh.point(v);
-    lo.minimize(p);
-    hi.maximize(p);
-    for (int k = 0; k < 3; ++k) far = std::max(far, std::abs(p[k]));
-  }
-  return std::ldexp(far, -23) > 0.5 * kTolerance * (hi - lo).norm();
+  const Extent e = extent_of(mesh);
+  return std::ldexp(e.farthest, -23) > 0.5 * kTolerance * e.diagonal;
 }
 
 bool needs_double_coordinates(const PolyMesh& mesh) {
